@@ -1,0 +1,478 @@
+/*
+ * f16damage.h — the whole public C API of f16damage.
+ *
+ * A nonlinear 6-DoF F-16 (Stevens, Lewis & Johnson, "Aircraft Control and
+ * Simulation", low-fidelity NASA TP-1538 model, with engine) and a damage
+ * subsystem (sections with loss fractions, control-surface failures, engine
+ * failures, structural changes) applied by timed or scripted events.
+ *
+ * Conventions
+ *  - SI units in every signature (m, kg, s, rad, N, kg*m^2); names carry them.
+ *  - Body axes: x forward, y right, z down; origin at the current CG.
+ *  - Every function returns an f16d_status (or a value that cannot fail);
+ *    f16d_strerror() names a code, the *_errmsg() functions of each handle
+ *    give the detail of its last failure. Output parameters are left
+ *    untouched on failure. Destructors accept NULL.
+ *  - The library never prints, never exits, never aborts, keeps no globals.
+ *
+ * Order: version, status codes, enums and plain structs, aircraft, damage
+ * (profiles, events, the manager, reading effects: the host "plugin" API),
+ * simulation (lifecycle, configuration, state, controls, stepping, trim).
+ */
+#ifndef F16DAMAGE_H
+#define F16DAMAGE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(F16D_BUILDING_LIBRARY) && defined(__GNUC__)
+#define F16D_API __attribute__((visibility("default")))
+#else
+#define F16D_API
+#endif
+
+/* ===================================================================== */
+/* Version                                                                */
+/* ===================================================================== */
+#define F16D_VERSION_MAJOR 0
+#define F16D_VERSION_MINOR 1
+#define F16D_VERSION_PATCH 0
+#define F16D_VERSION_STRING "0.1.0"
+
+/** The library's version string ("MAJOR.MINOR.PATCH"). */
+F16D_API const char *f16d_version(void);
+
+/* ===================================================================== */
+/* Status codes                                                           */
+/* ===================================================================== */
+typedef enum f16d_status {
+    F16D_OK = 0,            /* success */
+    F16D_E_INVALID_ARG = 1, /* NULL, NaN, out-of-range or inconsistent argument */
+    F16D_E_UNKNOWN_NAME = 2,/* unknown section, surface, preset, property or mode */
+    F16D_E_PARSE = 3,       /* malformed input file or string */
+    F16D_E_IO = 4,          /* file could not be read or written */
+    F16D_E_NOMEM = 5,       /* allocation failed */
+    F16D_E_DIVERGED = 6,    /* the state became NaN/Inf */
+    F16D_E_TRIM_NO_CONVERGENCE = 7, /* trim did not converge */
+    F16D_E_TRIM_LIMIT = 8,  /* trim needs a control beyond its limit */
+    F16D_E_CALLBACK = 9,    /* a user callback reported an error */
+    F16D_E_STATE = 10       /* operation not valid in the current state */
+} f16d_status;
+
+/** A static, one-line description of a status code. Never NULL. */
+F16D_API const char *f16d_strerror(f16d_status status);
+
+/* ===================================================================== */
+/* Enumerations                                                           */
+/* ===================================================================== */
+typedef enum f16d_integrator { F16D_INTEGRATOR_RK4 = 0, F16D_INTEGRATOR_EULER = 1 } f16d_integrator;
+
+/** Control vector layout: split-stab u = [stab_left, stab_right, aileron,
+ *  rudder] (the specification's indices 0..3) or the legacy
+ *  [stab, aileron, rudder]. Throttle is separate in both. */
+typedef enum f16d_controls_layout {
+    F16D_CONTROLS_SPLIT_STAB = 0,
+    F16D_CONTROLS_LEGACY = 1
+} f16d_controls_layout;
+
+/** Damage physics: the specification verbatim, or the physically
+ *  consistent variant derived in docs/physics.md. */
+typedef enum f16d_physics { F16D_PHYSICS_SEED = 0, F16D_PHYSICS_CONSISTENT = 1 } f16d_physics;
+
+/** Reference geometry used to dimensionalise the coefficients. */
+typedef enum f16d_reference_geometry {
+    F16D_REFGEOM_EFFECTIVE = 0, /* base x (aggregate now / aggregate healthy) */
+    F16D_REFGEOM_BASE = 1       /* always the base S, b, cbar */
+} f16d_reference_geometry;
+
+/** Split-stab control indices (the specification's). */
+enum { F16D_U_STAB_LEFT = 0, F16D_U_STAB_RIGHT = 1, F16D_U_AILERON = 2, F16D_U_RUDDER = 3, F16D_U_COUNT = 4 };
+
+typedef enum f16d_event_type {
+    F16D_EVENT_SECTION_LOSS = 0,
+    F16D_EVENT_CONTROL_FAILURE = 1,
+    F16D_EVENT_ENGINE_FAILURE = 2,
+    F16D_EVENT_STRUCTURAL_CHANGE = 3
+} f16d_event_type;
+
+typedef enum f16d_failure_mode {
+    F16D_FAILURE_HEALTHY = 0,
+    F16D_FAILURE_JAM = 1,
+    F16D_FAILURE_EFFICIENCY_LOSS = 2,
+    F16D_FAILURE_LOST = 3,
+    F16D_FAILURE_FREE_FLOATING = 4
+} f16d_failure_mode;
+
+/* ===================================================================== */
+/* Plain data                                                             */
+/* ===================================================================== */
+#define F16D_NAME_MAX 48  /* section/surface names, NUL included */
+#define F16D_LABEL_MAX 96 /* event labels, NUL included */
+
+/** One damage event. Fill the member of the union-like block that matches
+ *  `type`; the others are ignored. */
+typedef struct f16d_event {
+    f16d_event_type type;
+    double trigger_time_s;      /* >= 0 */
+    char label[F16D_LABEL_MAX]; /* may be empty */
+    struct {
+        char section[F16D_NAME_MAX];
+        double loss_fraction; /* f in [0, 1]; fractions never decrease */
+    } section_loss;
+    struct {
+        char surface[F16D_NAME_MAX]; /* stab_left, stab_right, aileron_left, aileron_right, rudder */
+        f16d_failure_mode mode;
+        double jam_position_rad; /* used by mode jam */
+        double efficiency;       /* eta in [0, 1], used by mode efficiency_loss */
+    } control_failure;
+    struct {
+        double thrust_factor; /* tau in [0, 1] */
+        int hard_failure;     /* nonzero: T_eff = 0 */
+    } engine_failure;
+    struct {
+        double mass_delta_kg;
+        double cg_shift_m[3];          /* x, y, z body axes */
+        double inertia_delta_kgm2[6];  /* xx, yy, zz, xy, xz, yz (products as +integral) */
+    } structural_change;
+} f16d_event;
+
+/** Geometry and inertia data of one aircraft section (SI, body axes). */
+typedef struct f16d_section_info {
+    char name[F16D_NAME_MAX];
+    char type[16];     /* wing, stab, vtail, control, fuselage */
+    char side[8];      /* left, right, center */
+    char control[F16D_NAME_MAX]; /* surface carried by the section, or "" */
+    double area_m2, chord_m, mass_kg;
+    double cg_m[3];
+    double inertia_local_kgm2[6]; /* xx, yy, zz, xy, xz, yz about its own CG */
+    double cl_alpha_per_rad, cd0, x_arm_m;
+    int is_balance;    /* the section whose data is derived at load time */
+} f16d_section_info;
+
+/** Mass properties the plant uses (already base + (sum now - sum healthy)). */
+typedef struct f16d_mass_properties {
+    double mass_kg;
+    double cg_m[3];               /* CG position relative to the healthy CG */
+    double inertia_kgm2[6];       /* xx, yy, zz, xy, xz, yz about the current CG */
+} f16d_mass_properties;
+
+/** Reference geometry: what the plant uses, and the specification's
+ *  section aggregates (S = sum of surviving wing area, b, MAC). */
+typedef struct f16d_geometry {
+    double S_m2, b_m, cbar_m;                         /* plant values */
+    double sections_S_m2, sections_b_m, sections_cbar_m; /* aggregates now */
+    double base_S_m2, base_b_m, base_cbar_m;          /* section aggregates healthy */
+} f16d_geometry;
+
+/** The six dimensionless aerodynamic deltas of the specification
+ *  (Russian-style force names; see DESIGN section 3 for the body mapping). */
+typedef struct f16d_aero_deltas {
+    double Cy, Cx, Cz, Mx, My, Mz;
+} f16d_aero_deltas;
+
+/** Engine damage state. */
+typedef struct f16d_engine_state {
+    double thrust_factor;
+    int hard_failure;
+} f16d_engine_state;
+
+/** One control failure as stored in the damage state. */
+typedef struct f16d_control_failure_info {
+    char surface[F16D_NAME_MAX];
+    f16d_failure_mode mode;
+    double jam_position_rad;
+    double efficiency;
+    int is_custom; /* a scripted control-logic function, not a built-in mode */
+} f16d_control_failure_info;
+
+/** One entry of the event log. */
+typedef struct f16d_event_log_entry {
+    double time_s;      /* the end of the step window in which it fired */
+    f16d_event event;   /* the event as applied */
+    char change[160];   /* what changed, human readable (e.g. "left_tip 0 -> 1") */
+} f16d_event_log_entry;
+
+/** Parameters of the seeded random profile generator. */
+typedef struct f16d_random_spec {
+    double t_min_s, t_max_s;       /* trigger time range */
+    double severity_min, severity_max; /* loss fraction range */
+    unsigned events_min, events_max;   /* events per profile */
+    unsigned type_mask;            /* bit (1u << f16d_event_type); 0 = all */
+    const char *const *sections;   /* allowed sections, NULL = all but the balance */
+    size_t n_sections;
+    const char *const *surfaces;   /* allowed surfaces, NULL = all */
+    size_t n_surfaces;
+    unsigned mode_mask;            /* bit (1u << f16d_failure_mode); 0 = jam|efficiency|lost|free */
+} f16d_random_spec;
+
+/* ===================================================================== */
+/* Aircraft (geometry + base model constants)                            */
+/* ===================================================================== */
+typedef struct f16d_aircraft f16d_aircraft;
+
+/** The built-in F-16 (data/f16_sections.json compiled in). */
+F16D_API f16d_status f16d_aircraft_new_default(f16d_aircraft **out);
+/** Load a section geometry from a JSON file. On failure *out is untouched
+ *  and errmsg (if non-NULL) receives "file:line:col: section 'x': field 'y': ...". */
+F16D_API f16d_status f16d_aircraft_load_json(f16d_aircraft **out, const char *path,
+                                              char *errmsg, size_t errmsg_len);
+/** The same from a JSON text; `source_name` names it in messages. */
+F16D_API f16d_status f16d_aircraft_parse_json(f16d_aircraft **out, const char *json, size_t len,
+                                               const char *source_name, char *errmsg,
+                                               size_t errmsg_len);
+F16D_API void f16d_aircraft_free(f16d_aircraft *aircraft);
+F16D_API size_t f16d_aircraft_section_count(const f16d_aircraft *aircraft);
+/** Section i (geometry order). Returns F16D_E_INVALID_ARG for i out of range. */
+F16D_API f16d_status f16d_aircraft_section(const f16d_aircraft *aircraft, size_t i,
+                                           f16d_section_info *out);
+/** Index of a section by name, or F16D_E_UNKNOWN_NAME. */
+F16D_API f16d_status f16d_aircraft_section_index(const f16d_aircraft *aircraft, const char *name,
+                                                 size_t *index_out);
+
+/* ===================================================================== */
+/* Damage: state, profile, manager (usable alone by a host flight model)  */
+/* ===================================================================== */
+typedef struct f16d_damage f16d_damage;
+
+/** Called once per fired event, after it is applied, in firing order. */
+typedef void (*f16d_event_callback)(void *user, const f16d_event_log_entry *entry);
+
+/** A scripted control-failure function: maps the value of one surface
+ *  channel at time t (after the failures inserted before it) to a new value.
+ *  Return F16D_OK, or an error (the step stops with F16D_E_CALLBACK). */
+typedef f16d_status (*f16d_control_logic_fn)(void *user, double t_s, int channel, double u_in,
+                                             double *u_out);
+
+/** A damage handle for `aircraft` (copied: the aircraft may be freed after). */
+F16D_API f16d_status f16d_damage_new(f16d_damage **out, const f16d_aircraft *aircraft);
+F16D_API void f16d_damage_free(f16d_damage *damage);
+F16D_API const char *f16d_damage_errmsg(const f16d_damage *damage);
+F16D_API f16d_status f16d_damage_set_physics(f16d_damage *damage, f16d_physics physics);
+F16D_API f16d_physics f16d_damage_physics(const f16d_damage *damage);
+F16D_API const f16d_aircraft *f16d_damage_aircraft(const f16d_damage *damage);
+
+/* --- events and the profile --- */
+/** Checks an event against the aircraft (names, ranges) without applying it. */
+F16D_API f16d_status f16d_damage_validate_event(f16d_damage *damage, const f16d_event *event);
+/** Adds an event to the scheduled profile (kept in insertion order). */
+F16D_API f16d_status f16d_damage_schedule(f16d_damage *damage, const f16d_event *event);
+/** Adds a one-shot injected event. It fires in the first update whose
+ *  window (t_prev, t_curr] contains its time, or, if its time is already
+ *  <= t_prev of that update, in that update (it is due). */
+F16D_API f16d_status f16d_damage_inject(f16d_damage *damage, const f16d_event *event);
+F16D_API size_t f16d_damage_profile_count(const f16d_damage *damage);
+F16D_API f16d_status f16d_damage_profile_event(const f16d_damage *damage, size_t i, f16d_event *out);
+/** Removes the scheduled profile and pending injected events (not the state). */
+F16D_API void f16d_damage_clear_profile(f16d_damage *damage);
+/** Loads a profile JSON file ({"events": [...]}) replacing the profile;
+ *  on failure the previous profile is untouched. */
+F16D_API f16d_status f16d_damage_load_profile(f16d_damage *damage, const char *path);
+F16D_API f16d_status f16d_damage_parse_profile(f16d_damage *damage, const char *json, size_t len,
+                                               const char *source_name);
+F16D_API f16d_status f16d_damage_save_profile(const f16d_damage *damage, const char *path);
+/** The profile as a JSON text (caller frees with f16d_free). */
+F16D_API f16d_status f16d_damage_profile_json(const f16d_damage *damage, char **json_out);
+/** Replaces the profile with a named preset (see f16d_preset_name). */
+F16D_API f16d_status f16d_damage_load_preset(f16d_damage *damage, const char *preset);
+F16D_API size_t f16d_preset_count(void);
+F16D_API const char *f16d_preset_name(size_t i);
+/** Parameterised presets. surface: a surface name. */
+F16D_API f16d_status f16d_damage_preset_stab_efficiency_step(f16d_damage *damage, double t_s,
+                                                             double mu, const char *surface);
+F16D_API f16d_status f16d_damage_preset_aileron_schedule(f16d_damage *damage, double t_start_s,
+                                                         double dt_between_s,
+                                                         const double *levels, size_t n_levels,
+                                                         const char *surface);
+F16D_API f16d_status f16d_damage_preset_rudder_loss(f16d_damage *damage, double t_s);
+/** Replaces the profile with a seeded random one (same seed, same profile
+ *  on every machine). spec NULL = defaults. */
+F16D_API f16d_status f16d_damage_random_profile(f16d_damage *damage, const f16d_random_spec *spec,
+                                                uint64_t seed);
+F16D_API void f16d_random_spec_default(f16d_random_spec *spec);
+
+/* --- scripted control logic --- */
+/** Adds a custom control-failure function on a surface; it composes with
+ *  the built-in failures of the same channel in insertion order. */
+F16D_API f16d_status f16d_damage_add_control_logic(f16d_damage *damage, const char *surface,
+                                                   f16d_control_logic_fn fn, void *user);
+
+/* --- the manager --- */
+/** Fires every event with t_prev < t_e <= t_curr (scheduled, then due
+ *  injected ones, each set in insertion order), applies them, and, only if
+ *  at least one fired, recomputes mass properties, geometry and the cached
+ *  delta coefficients. *n_fired (may be NULL) receives the count. */
+F16D_API f16d_status f16d_damage_update(f16d_damage *damage, double t_prev_s, double t_curr_s,
+                                        int *n_fired);
+/** Applies one event now (no window), then recomputes. */
+F16D_API f16d_status f16d_damage_apply(f16d_damage *damage, const f16d_event *event, double t_s);
+/** Back to the healthy state; the profile is kept and re-armed, injected
+ *  events and the log are cleared. */
+F16D_API void f16d_damage_reset(f16d_damage *damage);
+F16D_API void f16d_damage_set_callback(f16d_damage *damage, f16d_event_callback cb, void *user);
+F16D_API size_t f16d_damage_log_count(const f16d_damage *damage);
+F16D_API f16d_status f16d_damage_log_entry(const f16d_damage *damage, size_t i,
+                                           f16d_event_log_entry *out);
+/** Number of recomputes done so far (one per update that fired events). */
+F16D_API uint64_t f16d_damage_recompute_count(const f16d_damage *damage);
+
+/* --- reading the damage state and its effects --- */
+F16D_API f16d_status f16d_damage_section_loss(const f16d_damage *damage, const char *section,
+                                              double *f_out);
+F16D_API f16d_status f16d_damage_engine(const f16d_damage *damage, f16d_engine_state *out);
+F16D_API size_t f16d_damage_control_failure_count(const f16d_damage *damage);
+F16D_API f16d_status f16d_damage_control_failure(const f16d_damage *damage, size_t i,
+                                                 f16d_control_failure_info *out);
+F16D_API f16d_status f16d_damage_mass_properties(const f16d_damage *damage,
+                                                 f16d_mass_properties *out);
+/** Reference geometry; base_*: the plant's healthy S, b, cbar (the F-16
+ *  book values for the built-in aircraft). */
+F16D_API f16d_status f16d_damage_geometry(const f16d_damage *damage, f16d_reference_geometry mode,
+                                          f16d_geometry *out);
+/** The six deltas at (alpha, beta) from the cached coefficients. */
+F16D_API f16d_status f16d_damage_deltas(const f16d_damage *damage, double alpha_rad,
+                                        double beta_rad, f16d_aero_deltas *out);
+/** Maps a command vector (n = 4 split-stab or 3 legacy) to the effective
+ *  one through the control failures, at time t. u_eff may equal u_cmd. */
+F16D_API f16d_status f16d_damage_map_controls(f16d_damage *damage, double t_s,
+                                              const double *u_cmd, size_t n, double *u_eff);
+/** T_eff = 0 on hard failure, else tau * T_base (N). */
+F16D_API double f16d_damage_effective_thrust(const f16d_damage *damage, double base_thrust_N);
+/** Observation for learning agents: f_s of every section in geometry order
+ *  followed by the thrust factor; n must be >= section count + 1. */
+F16D_API f16d_status f16d_damage_observation(const f16d_damage *damage, double *obs, size_t n,
+                                             size_t *written);
+/** Snapshot of the damage state as JSON (caller frees with f16d_free). */
+F16D_API f16d_status f16d_damage_snapshot_json(const f16d_damage *damage, char **json_out);
+/** Restores a snapshot; on failure the state is untouched. */
+F16D_API f16d_status f16d_damage_restore_json(f16d_damage *damage, const char *json, size_t len,
+                                              const char *source_name);
+
+/** Frees memory returned by the library (JSON texts). */
+F16D_API void f16d_free(void *p);
+
+/* ===================================================================== */
+/* Simulation                                                             */
+/* ===================================================================== */
+typedef struct f16d_sim f16d_sim;
+
+/** The plant state, SI. The four surface positions are actuator states. */
+typedef struct f16d_state {
+    double airspeed_mps, alpha_rad, beta_rad;
+    double phi_rad, theta_rad, psi_rad;
+    double p_rps, q_rps, r_rps;
+    double north_m, east_m, altitude_m;
+    double power_pct;
+    double stab_left_rad, stab_right_rad, aileron_rad, rudder_rad;
+} f16d_state;
+#define F16D_STATE_COUNT 17
+
+/** Commands: throttle in [0, 1], surface commands in rad. */
+typedef struct f16d_controls {
+    double throttle;
+    double stab_left_rad, stab_right_rad, aileron_rad, rudder_rad;
+} f16d_controls;
+
+/** Forces, moments and coefficients of the last derivative evaluation. */
+typedef struct f16d_outputs {
+    double mach, qbar_Pa, thrust_N, thrust_base_N;
+    double force_body_N[3];     /* total aero + thrust, body axes */
+    double moment_body_Nm[3];   /* about the current CG */
+    double CX, CY, CZ, Cl, Cm, Cn; /* body coefficients in use (base + deltas + damping) */
+    f16d_aero_deltas deltas;
+    double nz_g;                /* normal load factor, positive up */
+} f16d_outputs;
+
+typedef struct f16d_sim_config {
+    const f16d_aircraft *aircraft; /* NULL = built-in F-16; copied */
+    double dt_s;                   /* > 0; default 0.01 */
+    f16d_integrator integrator;    /* default RK4 */
+    f16d_controls_layout controls_layout;
+    f16d_physics physics;
+    f16d_reference_geometry reference_geometry;
+    int constant_airspeed;         /* nonzero: airspeed held (thrust still computed) */
+    double xcg;                    /* CG as a fraction of cbar; default 0.35 */
+} f16d_sim_config;
+
+F16D_API void f16d_sim_config_default(f16d_sim_config *cfg);
+
+/* --- lifecycle --- */
+F16D_API f16d_status f16d_sim_new(f16d_sim **out, const f16d_sim_config *cfg);
+F16D_API void f16d_sim_free(f16d_sim *sim);
+F16D_API const char *f16d_sim_errmsg(const f16d_sim *sim);
+/** The sim's damage handle (owned by the sim). */
+F16D_API f16d_damage *f16d_sim_damage(f16d_sim *sim);
+F16D_API f16d_status f16d_sim_config_get(const f16d_sim *sim, f16d_sim_config *out);
+
+/* --- configuration (between steps) --- */
+F16D_API f16d_status f16d_sim_set_xcg(f16d_sim *sim, double xcg);
+F16D_API f16d_status f16d_sim_set_dt(f16d_sim *sim, double dt_s);
+F16D_API f16d_status f16d_sim_set_integrator(f16d_sim *sim, f16d_integrator integrator);
+F16D_API f16d_status f16d_sim_set_controls_layout(f16d_sim *sim, f16d_controls_layout layout);
+F16D_API f16d_status f16d_sim_set_physics(f16d_sim *sim, f16d_physics physics);
+F16D_API f16d_status f16d_sim_set_reference_geometry(f16d_sim *sim, f16d_reference_geometry mode);
+F16D_API f16d_status f16d_sim_set_constant_airspeed(f16d_sim *sim, int on);
+
+/* --- state and controls --- */
+F16D_API f16d_status f16d_sim_set_state(f16d_sim *sim, const f16d_state *state);
+F16D_API f16d_status f16d_sim_get_state(const f16d_sim *sim, f16d_state *out);
+F16D_API f16d_status f16d_sim_set_controls(f16d_sim *sim, const f16d_controls *controls);
+F16D_API f16d_status f16d_sim_get_controls(const f16d_sim *sim, f16d_controls *out);
+/** Sets the commands from a vector in the configured layout (4 or 3). */
+F16D_API f16d_status f16d_sim_set_control_vector(f16d_sim *sim, double throttle, const double *u,
+                                                 size_t n);
+/** The effective commands of the last step (after the failure mapping). */
+F16D_API f16d_status f16d_sim_get_effective_controls(const f16d_sim *sim, f16d_controls *out);
+F16D_API double f16d_sim_time(const f16d_sim *sim);
+F16D_API uint64_t f16d_sim_step_count(const f16d_sim *sim);
+/** Sets time to 0 and the step count to 0 (state and damage untouched). */
+F16D_API void f16d_sim_reset_time(f16d_sim *sim);
+
+/* --- stepping --- */
+/** n steps of dt: update damage for (t, t+dt], map controls, integrate. */
+F16D_API f16d_status f16d_sim_step(f16d_sim *sim, uint64_t n);
+/** Steps until time >= t_end_s (whole steps). */
+F16D_API f16d_status f16d_sim_run_until(f16d_sim *sim, double t_end_s);
+/** Outputs (forces, moments, coefficients) at the current state. */
+F16D_API f16d_status f16d_sim_outputs(f16d_sim *sim, f16d_outputs *out);
+
+/** Derivatives of the plant at a given state and commands. With
+ *  bypass_actuators the surfaces are taken at the positions given in
+ *  `controls` and the actuator derivatives are zero; otherwise the state's
+ *  actuator positions are used and the commands drive the actuators. No
+ *  failure mapping is applied here. `outputs` may be NULL. */
+F16D_API f16d_status f16d_sim_derivatives(f16d_sim *sim, const f16d_state *state,
+                                          const f16d_controls *controls, int bypass_actuators,
+                                          f16d_state *xdot, f16d_outputs *outputs);
+
+/* --- trim --- */
+typedef struct f16d_trim_request {
+    double altitude_m, airspeed_mps;
+    double gamma_rad;        /* flight-path angle */
+    double turn_rate_rps;    /* psi_dot; 0 = wings-level */
+    int free_bank;           /* damaged straight flight: solve bank with beta = 0 */
+    int split_stab;          /* damaged: solve the two stab halves separately */
+} f16d_trim_request;
+
+typedef struct f16d_trim_result {
+    f16d_state state;
+    f16d_controls controls;
+    double residual;         /* norm of the weighted state-derivative residual */
+    f16d_status status;      /* F16D_OK, ..._NO_CONVERGENCE or ..._TRIM_LIMIT */
+    char limit[64];          /* which limit was hit, or "" */
+    int iterations;
+} f16d_trim_result;
+
+/** Trims the sim's aircraft in its current damage state. On success the
+ *  sim's state and commands are set to the trim; the result is filled in
+ *  any case where arguments were valid (result->status says how it went). */
+F16D_API f16d_status f16d_sim_trim(f16d_sim *sim, const f16d_trim_request *request,
+                                   f16d_trim_result *result);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* F16DAMAGE_H */
