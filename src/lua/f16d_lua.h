@@ -1,0 +1,155 @@
+/*
+ * f16d_lua.h — the embedded Lua engine: a sandboxed Lua 5.4 state with the
+ * f16damage module preloaded, for the command-line tool (run, test, repl)
+ * and for host programs that drive Lua damage scripts with their own flight
+ * model.
+ *
+ * The engine owns one lua_State created with its own allocator (a memory
+ * limit), an instruction budget (a count hook that re-arms itself, so a
+ * script's pcall cannot swallow "budget exceeded"), a deterministic
+ * math.random seeded from the scenario seed, and only the safe standard
+ * libraries: no os.execute, io.popen, io.open, package.loadlib, C modules,
+ * binary chunks or debug library. Files are written only through the
+ * engine's output API (sim:run{log=...}, sim:save_profile), atomically.
+ *
+ * It uses only include/f16damage.h and the Lua C API. The functions marked
+ * F16D_API are exported from libf16damage.so, so a host linking the shared
+ * library can use them without the Lua headers (the state is opaque).
+ *
+ * Typical CLI use:
+ *   f16d_lua_config cfg; f16d_lua_config_default(&cfg); cfg.seed = 7;
+ *   f16d_lua *eng; if (f16d_lua_new(&eng, &cfg) != F16D_OK) ...
+ *   f16d_lua_set_param(eng, "severity", "0.5");           (--set severity=0.5)
+ *   if (f16d_lua_load_file(eng, "scenarios/x.lua") != F16D_OK) -> exit 2 or 3
+ *   if (f16d_lua_is_scenario(eng)) f16d_lua_run_scenario(eng, 1);
+ *   for i < f16d_lua_result_count(eng): f16d_lua_result(eng, i, &r) ...
+ *   f16d_lua_free(eng);
+ * Error messages (f16d_lua_errmsg) carry "file:line: message" and the Lua
+ * stack traceback, one frame a line.
+ */
+#ifndef F16D_LUA_H
+#define F16D_LUA_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "f16damage.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+struct lua_State;
+typedef struct f16d_lua f16d_lua;
+
+/* ===================================================================== */
+/* Lifecycle                                                              */
+/* ===================================================================== */
+typedef struct f16d_lua_config {
+    size_t memory_limit_bytes;  /* Lua heap limit; default 256 MiB; 0 = unlimited */
+    uint64_t instruction_limit; /* VM instructions per top-level call; default 2e10; 0 = unlimited */
+    uint64_t seed;              /* math.random seed and the scenario's default seed; default 1 */
+    int sandbox;                /* nonzero (default): safe libraries only */
+} f16d_lua_config;
+
+F16D_API void f16d_lua_config_default(f16d_lua_config *cfg);
+/** A new engine with the f16damage module available through require. */
+F16D_API f16d_status f16d_lua_new(f16d_lua **out, const f16d_lua_config *cfg);
+F16D_API void f16d_lua_free(f16d_lua *eng);
+/** The message of the last failure (file:line: message + traceback), or "". */
+F16D_API const char *f16d_lua_errmsg(const f16d_lua *eng);
+/** The raw state, for a REPL or tests that push their own values. Lua
+ *  errors must not escape: call it only under lua_pcall. */
+F16D_API struct lua_State *f16d_lua_state(f16d_lua *eng);
+
+/* ===================================================================== */
+/* Parameters (before loading the scenario)                               */
+/* ===================================================================== */
+/** --set name=value: visible to scripts as f16damage.param(name, default)
+ *  (numbers, true/false and strings are converted; value is kept as text
+ *  when it is not a number or a boolean). */
+F16D_API f16d_status f16d_lua_set_param(f16d_lua *eng, const char *name, const char *value);
+/** Overrides the scenario seed (also reseeds math.random). */
+F16D_API f16d_status f16d_lua_set_seed(f16d_lua *eng, uint64_t seed);
+/** Overrides the dt of every sim the scenario creates (0 = no override). */
+F16D_API f16d_status f16d_lua_set_dt(f16d_lua *eng, double dt_s);
+/** Overrides the scenario's run length (until_s; 0 = no override). */
+F16D_API f16d_status f16d_lua_set_until(f16d_lua *eng, double until_s);
+/** Where run_scenario writes its CSV log and JSON summary (NULL = the
+ *  scenario's own choice, or nothing). Both are written atomically; a
+ *  failed run leaves "<path>.incomplete" instead. */
+F16D_API f16d_status f16d_lua_set_outputs(f16d_lua *eng, const char *csv_path,
+                                          const char *json_path);
+
+/* ===================================================================== */
+/* Running                                                                */
+/* ===================================================================== */
+/** Loads a Lua text file (binary chunks refused) and runs it protected.
+ *  Its first return value is kept as the scenario (if it is a table).
+ *  F16D_E_PARSE: syntax error; F16D_E_CALLBACK: runtime error, budget or
+ *  memory limit exceeded, or interrupted (the message says which);
+ *  F16D_E_IO: unreadable file. */
+F16D_API f16d_status f16d_lua_load_file(f16d_lua *eng, const char *path);
+/** The same from a string (chunkname as in lua_load, e.g. "=repl"). */
+F16D_API f16d_status f16d_lua_load_string(f16d_lua *eng, const char *code, const char *chunkname);
+/** Nonzero when the last load returned a scenario table. */
+F16D_API int f16d_lua_is_scenario(const f16d_lua *eng);
+/** The scenario's name ("" if none); valid until the next load. */
+F16D_API const char *f16d_lua_scenario_name(const f16d_lua *eng);
+/** Runs the loaded scenario: setup(params) -> sim, run to until_s with the
+ *  configured outputs, then (evaluate nonzero) its expect list. Returns
+ *  F16D_OK when the run completed, whatever the expectations said. */
+F16D_API f16d_status f16d_lua_run_scenario(f16d_lua *eng, int evaluate);
+
+/** One expectation's outcome after f16d_lua_run_scenario. */
+typedef struct f16d_lua_result {
+    const char *name;    /* valid until the next load or run */
+    int passed;          /* nonzero: held */
+    const char *message; /* why it failed (or a short note), never NULL */
+} f16d_lua_result;
+
+F16D_API size_t f16d_lua_result_count(const f16d_lua *eng);
+F16D_API f16d_status f16d_lua_result_get(const f16d_lua *eng, size_t i, f16d_lua_result *out);
+/** Number of failed expectations of the last run. */
+F16D_API size_t f16d_lua_failed_count(const f16d_lua *eng);
+
+/** REPL helper: evaluates one input (tries "return <line>" first so
+ *  expressions print). *text_out receives the printed results
+ *  (tab-separated, caller frees with f16d_free; may be NULL). *incomplete
+ *  is set nonzero (and F16D_E_PARSE returned) when the syntax error is at
+ *  <eof>, i.e. the caller should read another line and retry. */
+F16D_API f16d_status f16d_lua_repl_eval(f16d_lua *eng, const char *input, char **text_out,
+                                        int *incomplete);
+
+/** Async-signal-safe: makes the running script stop at the next VM
+ *  instruction with "interrupted" (a SIGINT handler may call it). */
+F16D_API void f16d_lua_interrupt(f16d_lua *eng);
+
+/* ===================================================================== */
+/* Host use: Lua scripts against a damage handle alone (no plant)         */
+/* ===================================================================== */
+/** Supplies the state the predicates, on_step and control logic read:
+ *  fill *state_out for time t_s. Return F16D_OK or an error. */
+typedef f16d_status (*f16d_lua_host_state_fn)(void *user, double t_s, f16d_state *state_out);
+
+/** Binds `damage` (not owned; must outlive the engine) as the global
+ *  `name` of the script: a damage object with schedule, inject, preset,
+ *  random_profile, load_profile, save_profile, when, control_logic,
+ *  on_event, get/set of damage/ properties (methods needing the plant
+ *  raise "not available on a host damage handle"). */
+F16D_API f16d_status f16d_lua_bind_damage(f16d_lua *eng, const char *name, f16d_damage *damage,
+                                          f16d_lua_host_state_fn state_fn, void *user);
+/** Host step boundary: evaluates the bound object's triggers at t_prev
+ *  (injecting what fires), then f16d_damage_update(t_prev, t_curr). The
+ *  host then calls f16d_damage_map_controls etc. itself; if that returns
+ *  F16D_E_CALLBACK, f16d_lua_errmsg says what the Lua logic raised. */
+F16D_API f16d_status f16d_lua_host_update(f16d_lua *eng, double t_prev_s, double t_curr_s,
+                                          int *n_fired);
+
+/** The Lua module entry point (also what require "f16damage" calls). */
+F16D_API int luaopen_f16damage(struct lua_State *L);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* F16D_LUA_H */
