@@ -1,0 +1,276 @@
+/*
+ * svg.c — SVG time-history plot (see svg.h). Layout: a title line, then
+ * panels stacked vertically, each with a frame, "nice" y ticks, a legend,
+ * and the time axis labelled under the last panel.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "io/svg.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/atomic_file.h"
+
+#define MARGIN_LEFT 70.0
+#define MARGIN_RIGHT 150.0
+#define MARGIN_TOP 36.0
+#define PANEL_GAP 22.0
+#define MARGIN_BOTTOM 40.0
+
+static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                      "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+
+void f16d_xml_escape(FILE *fp, const char *s)
+{
+    if (!s)
+        return;
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        switch (*p) {
+        case '<': fputs("&lt;", fp); break;
+        case '>': fputs("&gt;", fp); break;
+        case '&': fputs("&amp;", fp); break;
+        case '"': fputs("&quot;", fp); break;
+        case '\'': fputs("&apos;", fp); break;
+        default:
+            if (*p >= 0x20 || *p == '\t' || *p == '\n')
+                fputc(*p, fp);
+        }
+    }
+}
+
+static double value_at(const double *v, size_t stride, size_t i)
+{
+    return v[i * (stride ? stride : 1)];
+}
+
+/* A tick step of 1, 2 or 5 times a power of ten giving about 4 ticks. */
+static double nice_step(double span)
+{
+    if (!(span > 0.0) || !isfinite(span))
+        return 1.0;
+    double raw = span / 4.0;
+    double mag = pow(10.0, floor(log10(raw)));
+    double f = raw / mag;
+    return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
+}
+
+typedef struct frame {
+    double x0, y0, w, h;   /* pixel rectangle */
+    double t0, t1, v0, v1; /* data ranges */
+} frame;
+
+static double px_x(const frame *f, double t)
+{
+    return f->x0 + (t - f->t0) / (f->t1 - f->t0) * f->w;
+}
+
+static double px_y(const frame *f, double v)
+{
+    return f->y0 + f->h - (v - f->v0) / (f->v1 - f->v0) * f->h;
+}
+
+/* Emits the points of one series: per pixel column the first, min, max and
+ * last finite values in time order (so the shape and the spikes survive). */
+static void emit_points(FILE *fp, const f16d_svg_plot *pl, const f16d_svg_series *s,
+                        const frame *f)
+{
+    size_t cols = (size_t)f->w;
+    if (cols < 1)
+        cols = 1;
+    size_t i = 0;
+    while (i < pl->n) {
+        double t = value_at(pl->t, pl->t_stride, i);
+        size_t col = (size_t)((t - f->t0) / (f->t1 - f->t0) * (double)(cols - 1) + 0.5);
+        size_t imin = SIZE_MAX, imax = SIZE_MAX, ifirst = SIZE_MAX, ilast = SIZE_MAX;
+        for (; i < pl->n; i++) {
+            double ti = value_at(pl->t, pl->t_stride, i);
+            size_t c = (size_t)((ti - f->t0) / (f->t1 - f->t0) * (double)(cols - 1) + 0.5);
+            if (c != col)
+                break;
+            double v = value_at(s->y, s->stride, i);
+            if (!isfinite(v))
+                continue;
+            if (ifirst == SIZE_MAX)
+                ifirst = i;
+            ilast = i;
+            if (imin == SIZE_MAX || v < value_at(s->y, s->stride, imin))
+                imin = i;
+            if (imax == SIZE_MAX || v > value_at(s->y, s->stride, imax))
+                imax = i;
+        }
+        if (ifirst == SIZE_MAX)
+            continue;
+        size_t pick[4] = {ifirst, imin < imax ? imin : imax, imin < imax ? imax : imin, ilast};
+        size_t prev = SIZE_MAX;
+        for (int k = 0; k < 4; k++) {
+            if (pick[k] == prev)
+                continue;
+            prev = pick[k];
+            fprintf(fp, "%.1f,%.1f ", px_x(f, value_at(pl->t, pl->t_stride, pick[k])),
+                    px_y(f, value_at(s->y, s->stride, pick[k])));
+        }
+    }
+}
+
+static void panel_range(const f16d_svg_plot *pl, size_t panel, double *lo, double *hi)
+{
+    double a = HUGE_VAL, b = -HUGE_VAL;
+    for (size_t k = 0; k < pl->n_series; k++) {
+        const f16d_svg_series *s = &pl->series[k];
+        if (s->panel != panel)
+            continue;
+        for (size_t i = 0; i < pl->n; i++) {
+            double v = value_at(s->y, s->stride, i);
+            if (isfinite(v)) {
+                a = v < a ? v : a;
+                b = v > b ? v : b;
+            }
+        }
+    }
+    if (!(a <= b)) {
+        a = -1.0;
+        b = 1.0;
+    }
+    /* Flat series get a visible band instead of a zero-height range. */
+    if (b - a < 1e-9 * (fabs(a) + fabs(b)) + 1e-12) {
+        double pad = fabs(a) > 0 ? fabs(a) * 0.05 : 1.0;
+        a -= pad;
+        b += pad;
+    } else {
+        double pad = (b - a) * 0.06;
+        a -= pad;
+        b += pad;
+    }
+    *lo = a;
+    *hi = b;
+}
+
+static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame *f, int last)
+{
+    fputs("<g class=\"panel\" data-panel=\"", fp);
+    f16d_xml_escape(fp, pl->panels[p]);
+    fputs("\">\n", fp);
+    fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#fff\" "
+                "stroke=\"#999\"/>\n", f->x0, f->y0, f->w, f->h);
+    fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" class=\"ptitle\">", f->x0 + 4, f->y0 - 5);
+    f16d_xml_escape(fp, pl->panels[p]);
+    fputs("</text>\n", fp);
+    double step = nice_step(f->v1 - f->v0);
+    for (double v = ceil(f->v0 / step) * step; v <= f->v1; v += step) {
+        double y = px_y(f, v);
+        fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" class=\"grid\"/>"
+                    "<text x=\"%.1f\" y=\"%.1f\" class=\"ytick\">%g</text>\n",
+                f->x0, y, f->x0 + f->w, y, f->x0 - 4, y + 4, fabs(v) < step * 1e-9 ? 0.0 : v);
+    }
+    double tstep = nice_step(f->t1 - f->t0);
+    for (double t = ceil(f->t0 / tstep) * tstep; t <= f->t1 + 1e-12; t += tstep) {
+        double x = px_x(f, t);
+        fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" class=\"grid\"/>\n",
+                x, f->y0, x, f->y0 + f->h);
+        if (last)
+            fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" class=\"xtick\">%g</text>\n", x,
+                    f->y0 + f->h + 14, t);
+    }
+    size_t legend = 0;
+    for (size_t k = 0; k < pl->n_series; k++) {
+        const f16d_svg_series *s = &pl->series[k];
+        if (s->panel != p)
+            continue;
+        const char *color = palette[legend % (sizeof palette / sizeof palette[0])];
+        fprintf(fp, "<polyline class=\"series\" data-series=\"");
+        f16d_xml_escape(fp, s->name);
+        fprintf(fp, "\" fill=\"none\" stroke=\"%s\" stroke-width=\"1.3\" points=\"", color);
+        emit_points(fp, pl, s, f);
+        fputs("\"/>\n", fp);
+        fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" fill=\"%s\" class=\"legend\">",
+                f->x0 + f->w + 10, f->y0 + 14 + 15.0 * (double)legend, color);
+        f16d_xml_escape(fp, s->name);
+        fputs("</text>\n", fp);
+        legend++;
+    }
+    for (size_t m = 0; m < pl->n_markers; m++) {
+        double t = pl->markers[m].t_s;
+        if (!(t >= f->t0 && t <= f->t1))
+            continue;
+        double x = px_x(f, t);
+        fprintf(fp, "<line class=\"event\" data-time-s=\"%g\" x1=\"%.1f\" y1=\"%.1f\" "
+                    "x2=\"%.1f\" y2=\"%.1f\"><title>", t, x, f->y0, x, f->y0 + f->h);
+        fprintf(fp, "t = %g s", t);
+        if (pl->markers[m].label && *pl->markers[m].label) {
+            fputs(": ", fp);
+            f16d_xml_escape(fp, pl->markers[m].label);
+        }
+        fputs("</title></line>\n", fp);
+    }
+    fputs("</g>\n", fp);
+}
+
+f16d_status f16d_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_t err_len)
+{
+    if (!fp || !pl || (pl->n > 0 && !pl->t) || (pl->n_series > 0 && !pl->series) ||
+        (pl->n_panels > 0 && !pl->panels) || (pl->n_markers > 0 && !pl->markers)) {
+        if (err && err_len)
+            snprintf(err, err_len, "svg: invalid plot description");
+        return F16D_E_INVALID_ARG;
+    }
+    for (size_t k = 0; k < pl->n_series; k++) {
+        if (pl->series[k].panel >= pl->n_panels || !pl->series[k].name ||
+            (pl->n > 0 && !pl->series[k].y)) {
+            if (err && err_len)
+                snprintf(err, err_len, "svg: series %zu: bad panel index, name or data", k);
+            return F16D_E_INVALID_ARG;
+        }
+    }
+    double width = pl->width_px > 0 ? pl->width_px : 960;
+    double ph = pl->panel_height_px > 0 ? pl->panel_height_px : 150;
+    double height = MARGIN_TOP + (double)pl->n_panels * (ph + PANEL_GAP) + MARGIN_BOTTOM;
+    double t0 = pl->n ? value_at(pl->t, pl->t_stride, 0) : 0.0;
+    double t1 = pl->n ? value_at(pl->t, pl->t_stride, pl->n - 1) : 1.0;
+    if (!(t1 > t0))
+        t1 = t0 + 1.0;
+
+    fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+                "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"11\">\n",
+            width, height, width, height);
+    fputs("<style>.grid{stroke:#e4e4e4;stroke-width:1}.ytick{text-anchor:end;fill:#555}"
+          ".xtick{text-anchor:middle;fill:#555}.ptitle{font-weight:bold;fill:#333}"
+          ".event{stroke:#000;stroke-dasharray:4,3;stroke-width:1}</style>\n", fp);
+    fputs("<title>", fp);
+    f16d_xml_escape(fp, pl->title ? pl->title : "f16damage time history");
+    fputs("</title>\n<rect width=\"100%\" height=\"100%\" fill=\"#fafafa\"/>\n", fp);
+    fprintf(fp, "<text x=\"%.1f\" y=\"20\" font-size=\"14\" font-weight=\"bold\">", MARGIN_LEFT);
+    f16d_xml_escape(fp, pl->title ? pl->title : "f16damage time history");
+    fputs("</text>\n", fp);
+    for (size_t p = 0; p < pl->n_panels; p++) {
+        frame f = {MARGIN_LEFT, MARGIN_TOP + (double)p * (ph + PANEL_GAP) + 8.0,
+                   width - MARGIN_LEFT - MARGIN_RIGHT, ph - 8.0, t0, t1, 0, 0};
+        panel_range(pl, p, &f.v0, &f.v1);
+        emit_panel(fp, pl, p, &f, p + 1 == pl->n_panels);
+    }
+    fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">time (s)</text>\n",
+            MARGIN_LEFT + (width - MARGIN_LEFT - MARGIN_RIGHT) / 2, height - 8);
+    fputs("</svg>\n", fp);
+    if (ferror(fp)) {
+        if (err && err_len)
+            snprintf(err, err_len, "svg: write failed");
+        return F16D_E_IO;
+    }
+    return F16D_OK;
+}
+
+f16d_status f16d_svg_write(const char *path, const f16d_svg_plot *plot, char *err,
+                           size_t err_len)
+{
+    f16d_atomic_file af;
+    f16d_status st = f16d_atomic_open(&af, path, err, err_len);
+    if (st != F16D_OK)
+        return st;
+    st = f16d_svg_fprint(af.fp, plot, err, err_len);
+    if (st != F16D_OK) {
+        f16d_atomic_abort(&af);
+        return st;
+    }
+    return f16d_atomic_commit(&af, err, err_len);
+}

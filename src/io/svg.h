@@ -1,0 +1,60 @@
+/*
+ * svg.h — a self-contained SVG plot of time histories: a column of panels
+ * sharing the time axis, one polyline per series, vertical markers (e.g.
+ * damage events) across every panel. Written atomically (atomic_file.h).
+ *
+ * The output is well-formed XML (text escaped, no external references).
+ * Each series is a <polyline class="series" data-series="NAME"> inside
+ * <g class="panel" data-panel="TITLE">, each marker a <line class="event"
+ * data-time-s="T"> with a <title> holding its label, so tests and tools can
+ * find them. Long series are reduced to a min/max pair per pixel column,
+ * which keeps spikes visible; non-finite values are left out of the line.
+ * Library code: no printing, status returns.
+ */
+#ifndef F16D_SVG_H
+#define F16D_SVG_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "f16damage.h"
+
+typedef struct f16d_svg_series {
+    const char *name;  /* legend text and data-series attribute */
+    const double *y;   /* plot->n values, already in display units */
+    size_t stride;     /* distance between consecutive values (0 = 1) */
+    size_t panel;      /* index into plot->panels */
+} f16d_svg_series;
+
+typedef struct f16d_svg_marker {
+    double t_s;
+    const char *label; /* may be NULL */
+} f16d_svg_marker;
+
+typedef struct f16d_svg_plot {
+    const char *title;            /* may be NULL */
+    const double *t;              /* n times (s), nondecreasing */
+    size_t t_stride;              /* 0 = 1 */
+    size_t n;
+    const char *const *panels;    /* panel titles with units, e.g. "alpha, beta (deg)" */
+    size_t n_panels;
+    const f16d_svg_series *series;
+    size_t n_series;
+    const f16d_svg_marker *markers;
+    size_t n_markers;
+    int width_px;                 /* 0 = 960 */
+    int panel_height_px;          /* 0 = 150 */
+} f16d_svg_plot;
+
+/* Writes the plot as an SVG document to a stream (no atomicity). */
+f16d_status f16d_svg_fprint(FILE *fp, const f16d_svg_plot *plot, char *err, size_t err_len);
+
+/* Writes the plot to `path` atomically. */
+f16d_status f16d_svg_write(const char *path, const f16d_svg_plot *plot, char *err,
+                           size_t err_len);
+
+/* Writes `s` with the five XML special characters escaped (and control
+ * characters other than tab/newline dropped, which XML 1.0 forbids). */
+void f16d_xml_escape(FILE *fp, const char *s);
+
+#endif
