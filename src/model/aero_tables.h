@@ -1,0 +1,23 @@
+/*
+ * aero_tables.h — the Stevens & Lewis F-16 aerodynamic data (the
+ * low-fidelity subset of NASA TP-1538) and the book's table lookups.
+ * Angles in degrees (as the tables are), results dimensionless.
+ */
+#ifndef F16D_AERO_TABLES_H
+#define F16D_AERO_TABLES_H
+
+/* Damping derivatives at alpha: CXq, CYr, CYp, CZq, Clr, Clp, Cmq, Cnr, Cnp. */
+void f16d_damp(double alpha_deg, double d[9]);
+
+double f16d_cx(double alpha_deg, double el_deg);
+double f16d_cy(double beta_deg, double ail_deg, double rdr_deg);
+double f16d_cz(double alpha_deg, double beta_deg, double el_deg);
+double f16d_cm(double alpha_deg, double el_deg);
+double f16d_cl(double alpha_deg, double beta_deg);
+double f16d_cn(double alpha_deg, double beta_deg);
+double f16d_dlda(double alpha_deg, double beta_deg);
+double f16d_dldr(double alpha_deg, double beta_deg);
+double f16d_dnda(double alpha_deg, double beta_deg);
+double f16d_dndr(double alpha_deg, double beta_deg);
+
+#endif

@@ -1,0 +1,13 @@
+/*
+ * engine.h — the book's F100 engine model: throttle gearing (TGEAR), the
+ * first-order power lag (PDOT, RTAU) and the idle/military/maximum thrust
+ * tables over altitude and Mach (THRUST). English units: lbf, ft, percent.
+ */
+#ifndef F16D_ENGINE_H
+#define F16D_ENGINE_H
+
+double f16d_tgear(double throttle);
+double f16d_pdot(double power_pct, double cpower_pct);
+double f16d_thrust_lbf(double power_pct, double alt_ft, double mach);
+
+#endif

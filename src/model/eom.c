@@ -1,0 +1,293 @@
+/*
+ * eom.c — the F-16 equations of motion (subroutine F of Stevens & Lewis,
+ * Appendix A) generalised for damage:
+ *  - the full 3x3 inertia matrix and its inverse (computed at events) in
+ *    place of the book's c1..c9 constants, because damage makes the tensor
+ *    asymmetric (DESIGN 4.4);
+ *  - coefficients = tables + damping + cached damage deltas, with the
+ *    specification's Russian-style names mapped to body axes here, in one
+ *    place (DESIGN 3): CZ = -Cy, CX = -Cx, CY = Cz;
+ *  - moments transferred from the aero reference point to the current CG on
+ *    all three axes for aerodynamic and thrust forces (DESIGN 4.7), which for
+ *    the healthy aircraft is exactly the book's xcg transfer.
+ * Book units inside (ft, slug, lbf, deg for the tables).
+ */
+#include <math.h>
+#include <string.h>
+
+#include "model/actuators.h"
+#include "model/aero_tables.h"
+#include "model/atmosphere.h"
+#include "model/engine.h"
+#include "model/plant.h"
+#include "model/units.h"
+
+/*
+ * Differential stabilator roll power. The book's aileron input stands for
+ * the whole roll channel, so the tables have no term for a difference of
+ * the stab halves. Strip estimate (docs/physics.md): the pitch power of
+ * both halves, dCm/d(el) = -0.0095 /deg = -0.5443 /rad (CM table, alpha 0,
+ * el -12..+12 deg), is a tail lift coefficient dCL_t/d(el) = -dCm/d(el) *
+ * cbar / l_t with the tail arm l_t = 4.5 m (stab sections' x = -4.5 m).
+ * Each half carries half of it at y_t = 1.6 m, so a differential
+ * deflection dd = (stab_left - stab_right)/2 gives
+ *   dCl = dCL_t * (y_t / b) * dd,  positive (right wing down) for dd > 0.
+ */
+#define DCM_DEL_PER_RAD (((-.121) - (.107)) / 24.0 * F16D_DEG_PER_RAD)
+#define TAIL_ARM_M 4.5
+#define TAIL_SPAN_POS_M 1.6
+const double f16d_cl_dstab_per_rad = -DCM_DEL_PER_RAD * (F16D_BASE_CBAR_FT * F16D_M_PER_FT) /
+                                     TAIL_ARM_M * TAIL_SPAN_POS_M /
+                                     (F16D_BASE_B_FT * F16D_M_PER_FT);
+
+int f16d_invert3(const double a[3][3], double inv[3][3])
+{
+    double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
+    double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
+    double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
+    double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
+    if (!(fabs(det) > 0.0) || !isfinite(det))
+        return 0;
+    double r = 1.0 / det;
+    inv[0][0] = c00 * r;
+    inv[1][0] = c01 * r;
+    inv[2][0] = c02 * r;
+    inv[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) * r;
+    inv[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) * r;
+    inv[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) * r;
+    inv[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) * r;
+    inv[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) * r;
+    inv[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) * r;
+    return 1;
+}
+
+static void set_inertia(f16d_plant *p, double jxx, double jyy, double jzz, double jxy, double jxz,
+                        double jyz)
+{
+    /* Products of inertia are +integral(xy dm), so they enter negated. */
+    double J[3][3] = {{jxx, -jxy, -jxz}, {-jxy, jyy, -jyz}, {-jxz, -jyz, jzz}};
+    memcpy(p->J, J, sizeof J);
+}
+
+void f16d_plant_init(f16d_plant *p, double xcg)
+{
+    memset(p, 0, sizeof *p);
+    p->mass_slug = F16D_BASE_MASS_SLUG;
+    p->inv_mass = 1.57e-3;
+    set_inertia(p, F16D_BASE_JXX, F16D_BASE_JYY, F16D_BASE_JZZ, 0.0, F16D_BASE_JXZ, 0.0);
+    (void)f16d_invert3((const double(*)[3])p->J, p->Jinv);
+    p->S_ft2 = F16D_BASE_S_FT2;
+    p->b_ft = F16D_BASE_B_FT;
+    p->cbar_ft = F16D_BASE_CBAR_FT;
+    p->xcg = xcg;
+    /* The reference point sits (xcg - xcgr) cbar ahead of the CG. */
+    p->d_aero_ft[0] = (xcg - F16D_XCGR) * F16D_BASE_CBAR_FT;
+    p->thrust_factor = 1.0;
+    for (int i = 0; i < 4; i++)
+        p->surf_eff[i] = 1.0;
+}
+
+f16d_status f16d_plant_apply_effects(f16d_plant *p, const f16d_damage_effects *now,
+                                     const f16d_damage_effects *h,
+                                     f16d_reference_geometry refgeom, double xcg,
+                                     int constant_airspeed)
+{
+    f16d_plant q;
+    f16d_plant_init(&q, xcg);
+    q.constant_airspeed = constant_airspeed;
+
+    /* base + (now - healthy): exact base when nothing changed */
+    const double kg = F16D_KG_PER_SLUG, kgm2 = F16D_KGM2_PER_SLUGFT2, m = F16D_M_PER_FT;
+    if (now->mass_kg != h->mass_kg) {
+        q.mass_slug = F16D_BASE_MASS_SLUG + (now->mass_kg - h->mass_kg) / kg;
+        if (!(q.mass_slug > 0.0) || !isfinite(q.mass_slug))
+            return F16D_E_INVALID_ARG;
+        q.inv_mass = 1.0 / q.mass_slug;
+    }
+    const double base_J[6] = {F16D_BASE_JXX, F16D_BASE_JYY, F16D_BASE_JZZ, 0.0, F16D_BASE_JXZ, 0.0};
+    double J[6];
+    int changed = 0;
+    for (int i = 0; i < 6; i++) {
+        double d = now->inertia_kgm2[i] - h->inertia_kgm2[i];
+        J[i] = d != 0.0 ? base_J[i] + d / kgm2 : base_J[i];
+        changed |= d != 0.0;
+    }
+    if (changed) {
+        set_inertia(&q, J[0], J[1], J[2], J[3], J[4], J[5]);
+        if (!f16d_invert3((const double(*)[3])q.J, q.Jinv) || !(J[0] > 0.0 && J[1] > 0.0 && J[2] > 0.0))
+            return F16D_E_INVALID_ARG;
+    }
+    for (int i = 0; i < 3; i++) {
+        double dcg_ft = (now->cg_m[i] - h->cg_m[i]) / m;
+        if (dcg_ft != 0.0) {
+            q.d_aero_ft[i] -= dcg_ft;
+            q.d_thrust_ft[i] = -dcg_ft;
+        }
+    }
+    if (refgeom == F16D_REFGEOM_EFFECTIVE) {
+        q.S_ft2 = F16D_BASE_S_FT2 * now->S_ratio;
+        q.b_ft = F16D_BASE_B_FT * now->b_ratio;
+        q.cbar_ft = F16D_BASE_CBAR_FT * now->cbar_ratio;
+    }
+    q.thrust_factor = now->thrust_factor;
+    q.Cy_alpha = now->Cy_alpha;
+    q.Cx0 = now->Cx0;
+    q.Cz_beta = now->Cz_beta;
+    q.Mx_alpha = now->Mx_alpha;
+    q.My_alpha = now->My_alpha;
+    q.Mz0 = now->Mz0;
+    q.has_deltas = now->has_deltas;
+    for (int i = 0; i < 4; i++)
+        q.surf_eff[i] = now->surface_effectiveness[i];
+    *p = q;
+    return F16D_OK;
+}
+
+void f16d_plant_rhs(const f16d_plant *p, const double *x, const double *u, int bypass_actuators,
+                    double *xd, f16d_plant_out *out)
+{
+    const double vt = x[X_VT], alpha = x[X_ALPHA], beta = x[X_BETA];
+    const double P = x[X_P], Q = x[X_Q], R = x[X_R];
+
+    /* air data and engine */
+    f16d_air_data air;
+    f16d_atmosphere(vt, x[X_ALT], &air);
+    const double cpow = f16d_tgear(u[U_THROTTLE]);
+    xd[X_POW] = f16d_pdot(x[X_POW], cpow);
+    const double thrust_base = f16d_thrust_lbf(x[X_POW], x[X_ALT], air.mach);
+    const double thrust = p->thrust_factor * thrust_base;
+
+    /* surfaces: actuator states, scaled by their aerodynamic effectiveness */
+    const double sl = p->surf_eff[0] * x[X_STAB_L], sr = p->surf_eff[1] * x[X_STAB_R];
+    const double el_deg = 0.5 * (sl + sr) * F16D_DEG_PER_RAD;
+    const double dstab = 0.5 * (sl - sr);
+    const double ail_deg = p->surf_eff[2] * x[X_AIL] * F16D_DEG_PER_RAD;
+    const double rdr_deg = p->surf_eff[3] * x[X_RUD] * F16D_DEG_PER_RAD;
+    if (bypass_actuators) {
+        xd[X_STAB_L] = xd[X_STAB_R] = xd[X_AIL] = xd[X_RUD] = 0.0;
+    } else {
+        xd[X_STAB_L] = f16d_actuator_rate(0, x[X_STAB_L], u[U_STAB_L]);
+        xd[X_STAB_R] = f16d_actuator_rate(1, x[X_STAB_R], u[U_STAB_R]);
+        xd[X_AIL] = f16d_actuator_rate(2, x[X_AIL], u[U_AIL]);
+        xd[X_RUD] = f16d_actuator_rate(3, x[X_RUD], u[U_RUD]);
+    }
+
+    /* base coefficients from the tables */
+    const double alpha_deg = alpha * F16D_DEG_PER_RAD, beta_deg = beta * F16D_DEG_PER_RAD;
+    double cxt = f16d_cx(alpha_deg, el_deg);
+    double cyt = f16d_cy(beta_deg, ail_deg, rdr_deg);
+    double czt = f16d_cz(alpha_deg, beta_deg, el_deg);
+    const double dail = ail_deg / 20.0, drdr = rdr_deg / 30.0;
+    double clt = f16d_cl(alpha_deg, beta_deg) + f16d_dlda(alpha_deg, beta_deg) * dail +
+                 f16d_dldr(alpha_deg, beta_deg) * drdr + f16d_cl_dstab_per_rad * dstab;
+    double cmt = f16d_cm(alpha_deg, el_deg);
+    double cnt = f16d_cn(alpha_deg, beta_deg) + f16d_dnda(alpha_deg, beta_deg) * dail +
+                 f16d_dndr(alpha_deg, beta_deg) * drdr;
+
+    /* damping */
+    double d[9];
+    f16d_damp(alpha_deg, d);
+    const double tvt = 0.5 / vt, b2v = p->b_ft * tvt, cq = p->cbar_ft * Q * tvt;
+    cxt += cq * d[0];
+    cyt += b2v * (d[1] * R + d[2] * P);
+    czt += cq * d[3];
+    clt += b2v * (d[4] * R + d[5] * P);
+    cmt += cq * d[6];
+    cnt += b2v * (d[7] * R + d[8] * P);
+
+    /* damage deltas (specification names) mapped to body axes */
+    double dCy = 0.0, dCx = 0.0, dCz = 0.0, dMx = 0.0, dMy = 0.0, dMz = 0.0;
+    if (p->has_deltas) {
+        dCy = p->Cy_alpha * alpha;
+        dCx = p->Cx0;
+        dCz = p->Cz_beta * beta;
+        dMx = p->Mx_alpha * alpha;
+        dMy = p->My_alpha * alpha;
+        dMz = p->Mz0;
+        cxt -= dCx; /* Cx: axial, aft positive */
+        cyt += dCz; /* Cz: side force, right positive */
+        czt -= dCy; /* Cy: normal force, up positive */
+        clt += dMx;
+        cmt += dMy;
+        cnt += dMz;
+    }
+
+    /* forces (lbf) and moments about the reference point (ft lbf) */
+    const double qs = air.qbar_psf * p->S_ft2;
+    const double Fa[3] = {qs * cxt, qs * cyt, qs * czt};
+    const double *da = p->d_aero_ft, *dt = p->d_thrust_ft;
+    /* transfer to the CG: M_cg = M_ref + d x F (aero), + d_T x (T, 0, 0) */
+    const double L = qs * p->b_ft * clt + (da[1] * Fa[2] - da[2] * Fa[1]);
+    const double M = qs * p->cbar_ft * cmt + (da[2] * Fa[0] - da[0] * Fa[2]) + dt[2] * thrust;
+    const double N = qs * p->b_ft * cnt + (da[0] * Fa[1] - da[1] * Fa[0]) - dt[1] * thrust;
+
+    /* translational dynamics in body axes */
+    const double cbta = cos(beta), sbta = sin(beta);
+    const double ca = cos(alpha), sa = sin(alpha);
+    const double U = vt * ca * cbta, V = vt * sbta, W = vt * sa * cbta;
+    const double sth = sin(x[X_THETA]), cth = cos(x[X_THETA]);
+    const double sph = sin(x[X_PHI]), cph = cos(x[X_PHI]);
+    const double sps = sin(x[X_PSI]), cps = cos(x[X_PSI]);
+    const double g = F16D_G_FPS2, rm = p->inv_mass;
+    const double udot = R * V - Q * W - g * sth + rm * (Fa[0] + thrust);
+    const double vdot = P * W - R * U + g * cth * sph + rm * Fa[1];
+    const double wdot = Q * U - P * V + g * cth * cph + rm * Fa[2];
+    const double dum = U * U + W * W;
+    const double vtdot = (U * udot + V * vdot + W * wdot) / vt;
+    xd[X_VT] = p->constant_airspeed ? 0.0 : vtdot;
+    xd[X_ALPHA] = (U * wdot - W * udot) / dum;
+    xd[X_BETA] = (vt * vdot - V * xd[X_VT]) * cbta / dum;
+
+    /* kinematics (3-2-1 Euler angles) */
+    const double qsph = Q * sph, rcph = R * cph;
+    xd[X_PHI] = P + (sth / cth) * (qsph + rcph);
+    xd[X_THETA] = Q * cph - R * sph;
+    xd[X_PSI] = (qsph + rcph) / cth;
+
+    /* rotational dynamics: J w' = M - w x (J w + h), h = (hx, 0, 0) */
+    const double (*J)[3] = p->J, (*Ji)[3] = p->Jinv;
+    const double hx = J[0][0] * P + J[0][1] * Q + J[0][2] * R + F16D_HX;
+    const double hy = J[1][0] * P + J[1][1] * Q + J[1][2] * R;
+    const double hz = J[2][0] * P + J[2][1] * Q + J[2][2] * R;
+    const double m0 = L - (Q * hz - R * hy);
+    const double m1 = M - (R * hx - P * hz);
+    const double m2 = N - (P * hy - Q * hx);
+    xd[X_P] = Ji[0][0] * m0 + Ji[0][1] * m1 + Ji[0][2] * m2;
+    xd[X_Q] = Ji[1][0] * m0 + Ji[1][1] * m1 + Ji[1][2] * m2;
+    xd[X_R] = Ji[2][0] * m0 + Ji[2][1] * m1 + Ji[2][2] * m2;
+
+    /* navigation (flat Earth) */
+    const double t1 = sph * cps, t2 = cph * sth, t3 = sph * sps;
+    const double s1 = cth * cps, s2 = cth * sps, s3 = t1 * sth - cph * sps;
+    const double s4 = t3 * sth + cph * cps, s5 = sph * cth, s6 = t2 * cps + t3;
+    const double s7 = t2 * sps - t1, s8 = cph * cth;
+    xd[X_NORTH] = U * s1 + V * s3 + W * s6;
+    xd[X_EAST] = U * s2 + V * s4 + W * s7;
+    xd[X_ALT] = U * sth - V * s5 - W * s8;
+
+    if (out) {
+        out->mach = air.mach;
+        out->qbar_psf = air.qbar_psf;
+        out->thrust_lbf = thrust;
+        out->thrust_base_lbf = thrust_base;
+        out->CX = cxt;
+        out->CY = cyt;
+        out->CZ = czt;
+        out->Cl = clt;
+        out->Cm = cmt;
+        out->Cn = cnt;
+        out->dCy = dCy;
+        out->dCx = dCx;
+        out->dCz = dCz;
+        out->dMx = dMx;
+        out->dMy = dMy;
+        out->dMz = dMz;
+        out->F_lbf[0] = Fa[0] + thrust;
+        out->F_lbf[1] = Fa[1];
+        out->F_lbf[2] = Fa[2];
+        out->M_ftlbf[0] = L;
+        out->M_ftlbf[1] = M;
+        out->M_ftlbf[2] = N;
+        out->nz_g = -Fa[2] * rm / g;
+    }
+}
