@@ -1,0 +1,104 @@
+/*
+ * damage_arg.c — loading `--damage` and applying a whole profile at once.
+ * Applying event by event in firing order (rather than one update over a
+ * huge window, which fires in insertion order) gives the state the
+ * aircraft has after the profile in a simulation, and lets describe show
+ * the state after each event.
+ */
+#include "cli/damage_arg.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "cli/cli.h"
+
+static int is_preset(const char *name)
+{
+    for (size_t i = 0; i < f16d_preset_count(); i++)
+        if (strcmp(f16d_preset_name(i), name) == 0)
+            return 1;
+    return 0;
+}
+
+int cli_load_damage_arg(const char *cmd, f16d_damage *dmg, const char *arg)
+{
+    f16d_status st;
+    if (is_preset(arg)) {
+        st = f16d_damage_load_preset(dmg, arg);
+    } else {
+        struct stat sb;
+        if (stat(arg, &sb) != 0) {
+            char list[512] = "";
+            size_t used = 0;
+            for (size_t i = 0; i < f16d_preset_count() && used + 1 < sizeof list; i++) {
+                int w = snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "",
+                                 f16d_preset_name(i));
+                if (w < 0)
+                    break;
+                used += (size_t)w;
+            }
+            cli_error(cmd, "--damage '%s': not a preset name and no such file (presets: %s)",
+                      arg, list);
+            return CLI_USAGE;
+        }
+        st = f16d_damage_load_profile(dmg, arg);
+    }
+    if (st != F16D_OK) {
+        cli_error(cmd, "--damage '%s': %s", arg, f16d_damage_errmsg(dmg));
+        return CLI_USAGE;
+    }
+    return CLI_OK;
+}
+
+static int by_time(const void *a, const void *b)
+{
+    const f16d_event *x = a, *y = b;
+    if (x->trigger_time_s < y->trigger_time_s)
+        return -1;
+    if (x->trigger_time_s > y->trigger_time_s)
+        return 1;
+    return 0;
+}
+
+f16d_event *cli_profile_in_firing_order(const f16d_damage *dmg, size_t *n)
+{
+    size_t count = f16d_damage_profile_count(dmg);
+    *n = 0;
+    if (count == 0)
+        return NULL;
+    f16d_event *ev = calloc(count, sizeof *ev);
+    if (!ev)
+        return NULL;
+    for (size_t i = 0; i < count; i++)
+        if (f16d_damage_profile_event(dmg, i, &ev[i]) != F16D_OK) {
+            free(ev);
+            return NULL;
+        }
+    /* qsort is not stable; a stable insertion sort keeps ties in insertion
+     * order (profiles are short). */
+    for (size_t i = 1; i < count; i++) {
+        f16d_event cur = ev[i];
+        size_t j = i;
+        while (j > 0 && by_time(&ev[j - 1], &cur) > 0) {
+            ev[j] = ev[j - 1];
+            j--;
+        }
+        ev[j] = cur;
+    }
+    *n = count;
+    return ev;
+}
+
+f16d_status cli_apply_profile(f16d_damage *dmg)
+{
+    size_t n = 0;
+    f16d_event *ev = cli_profile_in_firing_order(dmg, &n);
+    if (!ev && f16d_damage_profile_count(dmg) > 0)
+        return F16D_E_NOMEM;
+    f16d_status st = F16D_OK;
+    for (size_t i = 0; i < n && st == F16D_OK; i++)
+        st = f16d_damage_apply(dmg, &ev[i], ev[i].trigger_time_s);
+    free(ev);
+    return st;
+}

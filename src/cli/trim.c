@@ -1,0 +1,155 @@
+/*
+ * trim.c — `f16damage trim`: trims the healthy aircraft, or the aircraft
+ * after a whole damage profile (--damage), with f16d_sim_trim and prints
+ * the solution (field names fixed by issue 2; docs/cli.md).
+ * Exit: 0 trimmed, 2 bad arguments, 3 the trim did not converge or needs
+ * a control beyond its limit (the result is still printed, with status).
+ */
+#include <cjson/cJSON.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "cli/damage_arg.h"
+#include "cli/options.h"
+
+static const char *trim_status_name(f16d_status st)
+{
+    switch (st) {
+    case F16D_OK: return "ok";
+    case F16D_E_TRIM_NO_CONVERGENCE: return "no_convergence";
+    case F16D_E_TRIM_LIMIT: return "limit";
+    default: return "error";
+    }
+}
+
+int cli_trim(int argc, char **argv)
+{
+    double alt = 0, vt = 0, xcg = 0.35, gamma = 0, turn = 0;
+    int alt_seen = 0, vt_seen = 0, xcg_seen = 0, json = 0, free_bank = 0, split_stab = 0;
+    const char *damage = NULL;
+    const cli_opt opts[] = {
+        {"--altitude-m", CLI_OPT_NUMBER, "A", "altitude (m), required", &alt, &alt_seen},
+        {"--airspeed-mps", CLI_OPT_NUMBER, "V", "true airspeed (m/s), required", &vt, &vt_seen},
+        {"--xcg", CLI_OPT_NUMBER, "X", "CG position, fraction of cbar (default 0.35)", &xcg,
+         &xcg_seen},
+        {"--gamma-rad", CLI_OPT_NUMBER, "G", "flight-path angle (rad, default 0)", &gamma, NULL},
+        {"--turn-rate-rps", CLI_OPT_NUMBER, "R",
+         "steady coordinated turn rate (rad/s, default 0: wings level)", &turn, NULL},
+        {"--damage", CLI_OPT_STRING, "PRESET|FILE",
+         "apply a whole preset or profile JSON before trimming", &damage, NULL},
+        {"--free-bank", CLI_OPT_FLAG, NULL, "damaged straight flight: solve bank with beta = 0",
+         &free_bank, NULL},
+        {"--split-stab", CLI_OPT_FLAG, NULL, "solve the two stabilator halves separately",
+         &split_stab, NULL},
+        {"--json", CLI_OPT_FLAG, NULL, "machine-readable JSON on stdout", &json, NULL},
+        {NULL, 0, NULL, NULL, NULL, NULL}};
+    const cli_command cmd = {
+        "trim", "--altitude-m A --airspeed-mps V [options]",
+        "Trims the aircraft for steady flight and prints throttle, surfaces, attitude,\n"
+        "rates, power, the residual and the status.",
+        "Exit status: 0 trimmed; 2 bad arguments; 3 the trim did not converge or needs a\n"
+        "control beyond its limit (the result is printed with its status).\n",
+        opts, 0, 0};
+    char **pos = NULL;
+    size_t npos = 0;
+    int rc = cli_parse(&cmd, argc, argv, &pos, &npos);
+    if (rc != CLI_PARSE_OK)
+        return rc == CLI_PARSE_HELP ? CLI_OK : rc;
+    free(pos);
+    if (!alt_seen || !vt_seen) {
+        cli_error("trim", "missing %s (see 'f16damage trim --help')",
+                  !alt_seen ? "--altitude-m" : "--airspeed-mps");
+        return CLI_USAGE;
+    }
+
+    f16d_sim_config cfg;
+    f16d_sim_config_default(&cfg);
+    if (xcg_seen)
+        cfg.xcg = xcg;
+    f16d_sim *sim = NULL;
+    f16d_status st = f16d_sim_new(&sim, &cfg);
+    if (st != F16D_OK) {
+        /* The only input that reaches f16d_sim_new is --xcg. */
+        cli_error("trim", "--xcg %g: %s", xcg, f16d_strerror(st));
+        return cli_exit_for_status(st);
+    }
+    if (damage) {
+        f16d_damage *dmg = f16d_sim_damage(sim);
+        rc = cli_load_damage_arg("trim", dmg, damage);
+        if (rc == CLI_OK && (st = cli_apply_profile(dmg)) != F16D_OK) {
+            cli_error("trim", "--damage '%s': %s", damage, f16d_damage_errmsg(dmg));
+            rc = cli_exit_for_status(st);
+        }
+        if (rc != CLI_OK) {
+            f16d_sim_free(sim);
+            return rc;
+        }
+    }
+    f16d_trim_request req = {alt, vt, gamma, turn, free_bank, split_stab};
+    f16d_trim_result res;
+    memset(&res, 0, sizeof res);
+    st = f16d_sim_trim(sim, &req, &res);
+    if (st != F16D_OK && st != F16D_E_TRIM_NO_CONVERGENCE && st != F16D_E_TRIM_LIMIT) {
+        cli_error("trim", "%s", f16d_sim_errmsg(sim));
+        f16d_sim_free(sim);
+        return cli_exit_for_status(st);
+    }
+    if (st == F16D_OK)
+        st = res.status;
+    const f16d_state *s = &res.state;
+    const f16d_controls *c = &res.controls;
+    double elevator = 0.5 * (c->stab_left_rad + c->stab_right_rad);
+    if (json) {
+        cJSON *o = cJSON_CreateObject();
+        cJSON_AddNumberToObject(o, "throttle", c->throttle);
+        cJSON_AddNumberToObject(o, "elevator_rad", elevator);
+        cJSON_AddNumberToObject(o, "aileron_rad", c->aileron_rad);
+        cJSON_AddNumberToObject(o, "rudder_rad", c->rudder_rad);
+        cJSON_AddNumberToObject(o, "alpha_rad", s->alpha_rad);
+        cJSON_AddNumberToObject(o, "beta_rad", s->beta_rad);
+        cJSON_AddNumberToObject(o, "phi_rad", s->phi_rad);
+        cJSON_AddNumberToObject(o, "theta_rad", s->theta_rad);
+        cJSON_AddNumberToObject(o, "p_rps", s->p_rps);
+        cJSON_AddNumberToObject(o, "q_rps", s->q_rps);
+        cJSON_AddNumberToObject(o, "r_rps", s->r_rps);
+        cJSON_AddNumberToObject(o, "power_pct", s->power_pct);
+        cJSON_AddNumberToObject(o, "residual", res.residual);
+        cJSON_AddStringToObject(o, "status", trim_status_name(st));
+        if (split_stab) {
+            cJSON_AddNumberToObject(o, "stab_left_rad", c->stab_left_rad);
+            cJSON_AddNumberToObject(o, "stab_right_rad", c->stab_right_rad);
+        }
+        cJSON_AddStringToObject(o, "limit", res.limit);
+        cJSON_AddNumberToObject(o, "iterations", res.iterations);
+        if (cli_print_json(o) != CLI_OK)
+            rc = CLI_FAULT;
+    } else {
+        printf("trim at altitude %g m, airspeed %g m/s, gamma %g rad, turn rate %g rad/s%s%s\n",
+               alt, vt, gamma, turn, damage ? ", damage " : "", damage ? damage : "");
+        printf("  %-14s %.9g\n", "throttle", c->throttle);
+        printf("  %-14s %.9g\n", "elevator_rad", elevator);
+        if (split_stab)
+            printf("  %-14s %.9g\n  %-14s %.9g\n", "stab_left_rad", c->stab_left_rad,
+                   "stab_right_rad", c->stab_right_rad);
+        printf("  %-14s %.9g\n", "aileron_rad", c->aileron_rad);
+        printf("  %-14s %.9g\n", "rudder_rad", c->rudder_rad);
+        printf("  %-14s %.9g\n", "alpha_rad", s->alpha_rad);
+        printf("  %-14s %.9g\n", "beta_rad", s->beta_rad);
+        printf("  %-14s %.9g\n", "phi_rad", s->phi_rad);
+        printf("  %-14s %.9g\n", "theta_rad", s->theta_rad);
+        printf("  %-14s %.9g\n", "p_rps", s->p_rps);
+        printf("  %-14s %.9g\n", "q_rps", s->q_rps);
+        printf("  %-14s %.9g\n", "r_rps", s->r_rps);
+        printf("  %-14s %.9g\n", "power_pct", s->power_pct);
+        printf("  %-14s %.3g\n", "residual", res.residual);
+        printf("  %-14s %s%s%s\n", "status", trim_status_name(st), res.limit[0] ? ": " : "",
+               res.limit);
+    }
+    if (st != F16D_OK) {
+        cli_error("trim", "%s%s%s", f16d_strerror(st), res.limit[0] ? ": " : "", res.limit);
+        rc = CLI_FAULT;
+    }
+    f16d_sim_free(sim);
+    return rc;
+}

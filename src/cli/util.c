@@ -1,0 +1,105 @@
+/*
+ * util.c — helpers shared by the commands: error lines, status to exit
+ * code, JSON printing, reading a file or stdin whole.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+
+void cli_error(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    fflush(stdout); /* keep stdout and stderr in order on a terminal */
+    if (cmd)
+        fprintf(stderr, "f16damage %s: ", cmd);
+    else
+        fputs("f16damage: ", stderr);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+int cli_exit_for_status(f16d_status st)
+{
+    switch (st) {
+    case F16D_OK:
+        return CLI_OK;
+    case F16D_E_INVALID_ARG:
+    case F16D_E_UNKNOWN_NAME:
+    case F16D_E_PARSE:
+    case F16D_E_IO:
+        return CLI_USAGE;
+    default:
+        return CLI_FAULT;
+    }
+}
+
+int cli_print_json(cJSON *root)
+{
+    if (!root)
+        return CLI_FAULT;
+    char *text = cJSON_Print(root);
+    cJSON_Delete(root);
+    if (!text)
+        return CLI_FAULT;
+    fputs(text, stdout);
+    fputc('\n', stdout);
+    cJSON_free(text);
+    return CLI_OK;
+}
+
+char *cli_read_file(const char *path, size_t *len_out, char *err, size_t err_len)
+{
+    FILE *fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
+    const char *name = fp == stdin ? "(stdin)" : path;
+    if (!fp) {
+        snprintf(err, err_len, "%s: cannot open: %s", path, strerror(errno));
+        return NULL;
+    }
+    size_t cap = 8192, len = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        if (len + 4096 + 1 > cap) {
+            if (cap > ((size_t)1 << 30)) { /* 1 GiB: not an input we accept */
+                free(buf);
+                buf = NULL;
+                snprintf(err, err_len, "%s: file too large", name);
+                break;
+            }
+            char *nb = realloc(buf, cap * 2);
+            if (!nb) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = nb;
+            cap *= 2;
+        }
+        size_t n = fread(buf + len, 1, 4096, fp);
+        len += n;
+        if (n == 0) {
+            if (ferror(fp)) {
+                snprintf(err, err_len, "%s: read failed: %s", name, strerror(errno));
+                free(buf);
+                buf = NULL;
+            }
+            break;
+        }
+    }
+    if (!buf && err[0] == '\0')
+        snprintf(err, err_len, "%s: out of memory", name);
+    if (fp != stdin)
+        fclose(fp);
+    if (buf) {
+        buf[len] = '\0';
+        if (len_out)
+            *len_out = len;
+    }
+    return buf;
+}
