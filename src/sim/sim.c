@@ -1,0 +1,560 @@
+/*
+ * sim.c — the simulation driver: owns a damage handle and the plant, and
+ * runs the computational cycle of DESIGN 1 once per step:
+ *   damage update for (t_{k-1}, t_k]  ->  plant refreshed only if the
+ *   damage effects changed  ->  command mapping through the control
+ *   failures  ->  one integrator step  ->  finiteness check.
+ * Time is t_origin + k * dt (never accumulated), so an event at exactly
+ * t_k falls in the window of step k on every machine.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "f16damage.h"
+#include "model/units.h"
+#include "sim/sim_internal.h"
+#include "sim/state_convert.h"
+
+f16d_status f16d_sim_fail(f16d_sim *sim, f16d_status status, const char *fmt, ...)
+{
+    if (sim) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(sim->err, sizeof sim->err, fmt, ap);
+        va_end(ap);
+    }
+    return status;
+}
+
+#define CHECK_SIM(sim)                   \
+    do {                                 \
+        if (!(sim))                      \
+            return F16D_E_INVALID_ARG;   \
+    } while (0)
+
+void f16d_sim_config_default(f16d_sim_config *cfg)
+{
+    if (!cfg)
+        return;
+    memset(cfg, 0, sizeof *cfg);
+    cfg->aircraft = NULL;
+    cfg->dt_s = 0.01;
+    cfg->integrator = F16D_INTEGRATOR_RK4;
+    cfg->controls_layout = F16D_CONTROLS_SPLIT_STAB;
+    cfg->physics = F16D_PHYSICS_SEED;
+    cfg->reference_geometry = F16D_REFGEOM_EFFECTIVE;
+    cfg->constant_airspeed = 0;
+    cfg->xcg = F16D_XCGR;
+}
+
+static int valid_dt(double dt)
+{
+    return isfinite(dt) && dt > 0.0 && dt <= 1.0;
+}
+
+static int valid_xcg(double xcg)
+{
+    /* the book's model is fitted for CG positions around 0.2..0.45 cbar */
+    return isfinite(xcg) && xcg >= 0.0 && xcg <= 1.0;
+}
+
+static const f16d_stepper *stepper_of(f16d_integrator integ)
+{
+    switch (integ) {
+    case F16D_INTEGRATOR_RK4: return &f16d_stepper_rk4;
+    case F16D_INTEGRATOR_EULER: return &f16d_stepper_euler;
+    }
+    return NULL;
+}
+
+/* A level-flight initial condition (not trimmed: call f16d_sim_trim). */
+static void default_state(f16d_sim *sim)
+{
+    f16d_state s;
+    memset(&s, 0, sizeof s);
+    s.airspeed_mps = 150.0;
+    s.altitude_m = 3000.0;
+    s.alpha_rad = s.theta_rad = 0.05;
+    s.power_pct = 20.0;
+    f16d_state_to_internal(&s, sim->x);
+    memset(sim->u_cmd, 0, sizeof sim->u_cmd);
+    sim->u_cmd[U_THROTTLE] = 0.3;
+    memcpy(sim->u_eff, sim->u_cmd, sizeof sim->u_eff);
+}
+
+f16d_status f16d_sim_refresh_plant(f16d_sim *sim)
+{
+    const f16d_damage_effects *e = f16d_damage_effects_of(sim->damage);
+    if (e->version == sim->effects_version)
+        return F16D_OK;
+    f16d_plant p;
+    f16d_status st = f16d_plant_apply_effects(&p, e, &sim->healthy, sim->cfg.reference_geometry,
+                                              sim->cfg.xcg, sim->cfg.constant_airspeed);
+    if (st != F16D_OK)
+        return f16d_sim_fail(sim, st,
+                             "damage leaves no physical aircraft (mass %.6g kg, inertia "
+                             "singular or not positive)",
+                             e->mass_kg);
+    sim->plant = p;
+    sim->effects_version = e->version;
+    return F16D_OK;
+}
+
+/* Plant rebuilt from scratch (after a configuration change). */
+static f16d_status rebuild_plant(f16d_sim *sim)
+{
+    const f16d_damage_effects *e = f16d_damage_effects_of(sim->damage);
+    sim->effects_version = e->version - 1u;
+    return f16d_sim_refresh_plant(sim);
+}
+
+f16d_status f16d_sim_new(f16d_sim **out, const f16d_sim_config *cfg_in)
+{
+    if (!out)
+        return F16D_E_INVALID_ARG;
+    f16d_sim_config cfg;
+    if (cfg_in)
+        cfg = *cfg_in;
+    else
+        f16d_sim_config_default(&cfg);
+    if (!valid_dt(cfg.dt_s) || !stepper_of(cfg.integrator) || !valid_xcg(cfg.xcg) ||
+        (cfg.controls_layout != F16D_CONTROLS_SPLIT_STAB &&
+         cfg.controls_layout != F16D_CONTROLS_LEGACY) ||
+        (cfg.physics != F16D_PHYSICS_SEED && cfg.physics != F16D_PHYSICS_CONSISTENT) ||
+        (cfg.reference_geometry != F16D_REFGEOM_EFFECTIVE &&
+         cfg.reference_geometry != F16D_REFGEOM_BASE))
+        return F16D_E_INVALID_ARG;
+
+    f16d_sim *sim = calloc(1, sizeof *sim);
+    if (!sim)
+        return F16D_E_NOMEM;
+    f16d_aircraft *builtin = NULL;
+    const f16d_aircraft *ac = cfg.aircraft;
+    f16d_status st = F16D_OK;
+    if (!ac) {
+        st = f16d_aircraft_new_default(&builtin);
+        ac = builtin;
+    }
+    if (st == F16D_OK)
+        st = f16d_damage_new(&sim->damage, ac);
+    f16d_aircraft_free(builtin);
+    if (st == F16D_OK)
+        st = f16d_damage_set_physics(sim->damage, cfg.physics);
+    if (st != F16D_OK) {
+        f16d_damage_free(sim->damage);
+        free(sim);
+        return st;
+    }
+    cfg.aircraft = NULL; /* the sim keeps no pointer to the caller's aircraft */
+    sim->cfg = cfg;
+    sim->stepper = stepper_of(cfg.integrator);
+    sim->healthy = *f16d_damage_effects_of(sim->damage);
+    f16d_plant_init(&sim->plant, cfg.xcg);
+    sim->plant.constant_airspeed = cfg.constant_airspeed;
+    sim->effects_version = sim->healthy.version;
+    default_state(sim);
+    *out = sim;
+    return F16D_OK;
+}
+
+void f16d_sim_free(f16d_sim *sim)
+{
+    if (!sim)
+        return;
+    f16d_damage_free(sim->damage);
+    free(sim);
+}
+
+const char *f16d_sim_errmsg(const f16d_sim *sim)
+{
+    return sim ? sim->err : "no sim (NULL handle)";
+}
+
+f16d_damage *f16d_sim_damage(f16d_sim *sim)
+{
+    return sim ? sim->damage : NULL;
+}
+
+f16d_status f16d_sim_config_get(const f16d_sim *sim, f16d_sim_config *out)
+{
+    if (!sim || !out)
+        return F16D_E_INVALID_ARG;
+    *out = sim->cfg;
+    return F16D_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* Configuration                                                       */
+/* ------------------------------------------------------------------ */
+f16d_status f16d_sim_set_xcg(f16d_sim *sim, double xcg)
+{
+    CHECK_SIM(sim);
+    if (!valid_xcg(xcg))
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "xcg %g outside [0, 1] (fraction of cbar)",
+                             xcg);
+    sim->cfg.xcg = xcg;
+    return rebuild_plant(sim);
+}
+
+f16d_status f16d_sim_set_dt(f16d_sim *sim, double dt_s)
+{
+    CHECK_SIM(sim);
+    if (!valid_dt(dt_s))
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "dt %g s must be in (0, 1]", dt_s);
+    sim->t_origin_s = f16d_sim_time(sim); /* time goes on from here */
+    sim->steps = 0;
+    sim->cfg.dt_s = dt_s;
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_set_integrator(f16d_sim *sim, f16d_integrator integrator)
+{
+    CHECK_SIM(sim);
+    const f16d_stepper *s = stepper_of(integrator);
+    if (!s)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "unknown integrator %d", (int)integrator);
+    sim->stepper = s;
+    sim->cfg.integrator = integrator;
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_set_controls_layout(f16d_sim *sim, f16d_controls_layout layout)
+{
+    CHECK_SIM(sim);
+    if (layout != F16D_CONTROLS_SPLIT_STAB && layout != F16D_CONTROLS_LEGACY)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "unknown controls layout %d", (int)layout);
+    sim->cfg.controls_layout = layout;
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_set_physics(f16d_sim *sim, f16d_physics physics)
+{
+    CHECK_SIM(sim);
+    if (physics != F16D_PHYSICS_SEED && physics != F16D_PHYSICS_CONSISTENT)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "unknown physics %d", (int)physics);
+    f16d_status st = f16d_damage_set_physics(sim->damage, physics);
+    if (st != F16D_OK)
+        return f16d_sim_fail(sim, st, "%s", f16d_damage_errmsg(sim->damage));
+    sim->cfg.physics = physics;
+    return f16d_sim_refresh_plant(sim);
+}
+
+f16d_status f16d_sim_set_reference_geometry(f16d_sim *sim, f16d_reference_geometry mode)
+{
+    CHECK_SIM(sim);
+    if (mode != F16D_REFGEOM_EFFECTIVE && mode != F16D_REFGEOM_BASE)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "unknown reference geometry %d", (int)mode);
+    sim->cfg.reference_geometry = mode;
+    return rebuild_plant(sim);
+}
+
+f16d_status f16d_sim_set_constant_airspeed(f16d_sim *sim, int on)
+{
+    CHECK_SIM(sim);
+    sim->cfg.constant_airspeed = on != 0;
+    sim->plant.constant_airspeed = on != 0;
+    return F16D_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* State and controls                                                  */
+/* ------------------------------------------------------------------ */
+static f16d_status check_state(f16d_sim *sim, const f16d_state *s)
+{
+    double x[X_COUNT];
+    f16d_state_to_internal(s, x);
+    int bad = 0;
+    if (!f16d_state_internal_finite(x, &bad))
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "state field '%s' is not finite (%g)",
+                             f16d_state_key(bad), x[bad]);
+    if (!(s->airspeed_mps > 0.0))
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
+                             "state field 'airspeed_mps' must be > 0 (got %g)", s->airspeed_mps);
+    if (fabs(cos(s->theta_rad)) < 1e-9)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
+                             "state field 'theta_rad' = %g is at the Euler singularity (+-90 deg)",
+                             s->theta_rad);
+    if (fabs(s->alpha_rad) >= 0.5 * F16D_PI || fabs(s->beta_rad) >= 0.5 * F16D_PI)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
+                             "alpha %g rad / beta %g rad must be within +-90 deg", s->alpha_rad,
+                             s->beta_rad);
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_set_state(f16d_sim *sim, const f16d_state *state)
+{
+    CHECK_SIM(sim);
+    if (!state)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "state is NULL");
+    f16d_status st = check_state(sim, state);
+    if (st != F16D_OK)
+        return st;
+    f16d_state_to_internal(state, sim->x);
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_get_state(const f16d_sim *sim, f16d_state *out)
+{
+    if (!sim || !out)
+        return F16D_E_INVALID_ARG;
+    f16d_state_from_internal(sim->x, out);
+    return F16D_OK;
+}
+
+static f16d_status check_controls(f16d_sim *sim, const f16d_controls *c)
+{
+    const double v[5] = {c->throttle, c->stab_left_rad, c->stab_right_rad, c->aileron_rad,
+                         c->rudder_rad};
+    static const char *const names[5] = {"throttle", "stab_left_rad", "stab_right_rad",
+                                         "aileron_rad", "rudder_rad"};
+    for (int i = 0; i < 5; i++)
+        if (!isfinite(v[i]))
+            return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "control '%s' is not finite (%g)",
+                                 names[i], v[i]);
+    if (c->throttle < 0.0 || c->throttle > 1.0)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "control 'throttle' %g outside [0, 1]",
+                             c->throttle);
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_set_controls(f16d_sim *sim, const f16d_controls *controls)
+{
+    CHECK_SIM(sim);
+    if (!controls)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "controls is NULL");
+    f16d_status st = check_controls(sim, controls);
+    if (st != F16D_OK)
+        return st;
+    f16d_controls_to_internal(controls, sim->u_cmd);
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_get_controls(const f16d_sim *sim, f16d_controls *out)
+{
+    if (!sim || !out)
+        return F16D_E_INVALID_ARG;
+    f16d_controls_from_internal(sim->u_cmd, out);
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_set_control_vector(f16d_sim *sim, double throttle, const double *u, size_t n)
+{
+    CHECK_SIM(sim);
+    if (!u)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "control vector is NULL");
+    f16d_controls c;
+    c.throttle = throttle;
+    if (sim->cfg.controls_layout == F16D_CONTROLS_SPLIT_STAB) {
+        if (n != 4)
+            return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
+                                 "split-stab layout takes 4 commands [stab_left, stab_right, "
+                                 "aileron, rudder], got %zu",
+                                 n);
+        c.stab_left_rad = u[0];
+        c.stab_right_rad = u[1];
+        c.aileron_rad = u[2];
+        c.rudder_rad = u[3];
+    } else {
+        if (n != 3)
+            return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
+                                 "legacy layout takes 3 commands [stab, aileron, rudder], got %zu",
+                                 n);
+        c.stab_left_rad = c.stab_right_rad = u[0];
+        c.aileron_rad = u[1];
+        c.rudder_rad = u[2];
+    }
+    return f16d_sim_set_controls(sim, &c);
+}
+
+f16d_status f16d_sim_get_effective_controls(const f16d_sim *sim, f16d_controls *out)
+{
+    if (!sim || !out)
+        return F16D_E_INVALID_ARG;
+    f16d_controls_from_internal(sim->u_eff, out);
+    return F16D_OK;
+}
+
+double f16d_sim_time(const f16d_sim *sim)
+{
+    return sim ? sim->t_origin_s + (double)sim->steps * sim->cfg.dt_s : 0.0;
+}
+
+uint64_t f16d_sim_step_count(const f16d_sim *sim)
+{
+    return sim ? sim->steps : 0;
+}
+
+void f16d_sim_reset_time(f16d_sim *sim)
+{
+    if (!sim)
+        return;
+    sim->steps = 0;
+    sim->t_origin_s = 0.0;
+}
+
+/* ------------------------------------------------------------------ */
+/* Stepping                                                            */
+/* ------------------------------------------------------------------ */
+typedef struct {
+    const f16d_plant *plant;
+    const double *u;
+    int bypass;
+} plant_ctx;
+
+static void plant_system_rhs(const void *ctx, const double *x, double *xd)
+{
+    const plant_ctx *c = ctx;
+    f16d_plant_rhs(c->plant, x, c->u, c->bypass, xd, NULL);
+}
+
+static f16d_status step_once(f16d_sim *sim)
+{
+    const double t_prev = f16d_sim_time(sim);
+    const double t_curr = sim->t_origin_s + (double)(sim->steps + 1) * sim->cfg.dt_s;
+
+    f16d_status st = f16d_damage_update(sim->damage, t_prev, t_curr, NULL);
+    if (st != F16D_OK)
+        return f16d_sim_fail(sim, st, "damage update at t = %.6g s: %s", t_curr,
+                             f16d_damage_errmsg(sim->damage));
+    st = f16d_sim_refresh_plant(sim);
+    if (st != F16D_OK)
+        return st;
+
+    /* u_cmd -> u_eff through the control failures (before the actuators) */
+    double ucmd[4] = {sim->u_cmd[U_STAB_L], sim->u_cmd[U_STAB_R], sim->u_cmd[U_AIL],
+                      sim->u_cmd[U_RUD]};
+    double ueff[4];
+    st = f16d_damage_map_controls(sim->damage, t_prev, ucmd, 4, ueff);
+    if (st != F16D_OK)
+        return f16d_sim_fail(sim, st, "control mapping at t = %.6g s: %s", t_prev,
+                             f16d_damage_errmsg(sim->damage));
+    sim->u_eff[U_THROTTLE] = sim->u_cmd[U_THROTTLE];
+    for (int i = 0; i < 4; i++) {
+        if (!isfinite(ueff[i]))
+            return f16d_sim_fail(sim, F16D_E_CALLBACK,
+                                 "control mapping at t = %.6g s gave a non-finite command on "
+                                 "channel %d",
+                                 t_prev, i);
+        sim->u_eff[U_STAB_L + i] = ueff[i];
+    }
+
+    double x_prev[X_COUNT];
+    memcpy(x_prev, sim->x, sizeof x_prev);
+    plant_ctx ctx = {&sim->plant, sim->u_eff, 0};
+    f16d_system sys = {plant_system_rhs, &ctx, X_COUNT};
+    sim->stepper->step(&sys, sim->x, sim->cfg.dt_s, sim->work);
+
+    int bad = 0;
+    if (!f16d_state_internal_finite(sim->x, &bad)) {
+        memcpy(sim->x, x_prev, sizeof x_prev); /* keep the last finite state */
+        return f16d_sim_fail(sim, F16D_E_DIVERGED,
+                             "state '%s' became non-finite in the step from t = %.6g s to %.6g s",
+                             f16d_state_key(bad), t_prev, t_curr);
+    }
+    sim->steps++;
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_step(f16d_sim *sim, uint64_t n)
+{
+    CHECK_SIM(sim);
+    for (uint64_t i = 0; i < n; i++) {
+        f16d_status st = step_once(sim);
+        if (st != F16D_OK)
+            return st;
+    }
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_run_until(f16d_sim *sim, double t_end_s)
+{
+    CHECK_SIM(sim);
+    if (!isfinite(t_end_s))
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "end time %g is not finite", t_end_s);
+    /* whole steps; a tolerance of 1e-9 dt keeps 10.0 / 0.01 at 1000 steps */
+    const double dt = sim->cfg.dt_s;
+    double remaining = (t_end_s - f16d_sim_time(sim)) / dt;
+    if (remaining <= 1e-9)
+        return F16D_OK;
+    uint64_t n = (uint64_t)ceil(remaining - 1e-9);
+    return f16d_sim_step(sim, n);
+}
+
+/* ------------------------------------------------------------------ */
+/* Derivatives and outputs                                             */
+/* ------------------------------------------------------------------ */
+static void outputs_from_plant(const f16d_plant_out *po, f16d_outputs *out)
+{
+    const double N = F16D_N_PER_LBF, NM = F16D_N_PER_LBF * F16D_M_PER_FT;
+    out->mach = po->mach;
+    out->qbar_Pa = po->qbar_psf * F16D_PA_PER_PSF;
+    out->thrust_N = po->thrust_lbf * N;
+    out->thrust_base_N = po->thrust_base_lbf * N;
+    for (int i = 0; i < 3; i++) {
+        out->force_body_N[i] = po->F_lbf[i] * N;
+        out->moment_body_Nm[i] = po->M_ftlbf[i] * NM;
+    }
+    out->CX = po->CX;
+    out->CY = po->CY;
+    out->CZ = po->CZ;
+    out->Cl = po->Cl;
+    out->Cm = po->Cm;
+    out->Cn = po->Cn;
+    out->deltas.Cy = po->dCy;
+    out->deltas.Cx = po->dCx;
+    out->deltas.Cz = po->dCz;
+    out->deltas.Mx = po->dMx;
+    out->deltas.My = po->dMy;
+    out->deltas.Mz = po->dMz;
+    out->nz_g = po->nz_g;
+}
+
+f16d_status f16d_sim_derivatives(f16d_sim *sim, const f16d_state *state,
+                                 const f16d_controls *controls, int bypass_actuators,
+                                 f16d_state *xdot, f16d_outputs *outputs)
+{
+    CHECK_SIM(sim);
+    if (!state || !controls || !xdot)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "state, controls and xdot must not be NULL");
+    f16d_status st = check_state(sim, state);
+    if (st == F16D_OK)
+        st = check_controls(sim, controls);
+    if (st != F16D_OK)
+        return st;
+    st = f16d_sim_refresh_plant(sim);
+    if (st != F16D_OK)
+        return st;
+    double x[X_COUNT], u[U_COUNT], xd[X_COUNT];
+    f16d_state_to_internal(state, x);
+    f16d_controls_to_internal(controls, u);
+    if (bypass_actuators) {
+        x[X_STAB_L] = u[U_STAB_L];
+        x[X_STAB_R] = u[U_STAB_R];
+        x[X_AIL] = u[U_AIL];
+        x[X_RUD] = u[U_RUD];
+    }
+    f16d_plant_out po;
+    f16d_plant_rhs(&sim->plant, x, u, bypass_actuators, xd, &po);
+    f16d_state_rate_from_internal(xd, xdot);
+    if (outputs)
+        outputs_from_plant(&po, outputs);
+    return F16D_OK;
+}
+
+f16d_status f16d_sim_outputs(f16d_sim *sim, f16d_outputs *out)
+{
+    CHECK_SIM(sim);
+    if (!out)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG, "outputs is NULL");
+    f16d_status st = f16d_sim_refresh_plant(sim);
+    if (st != F16D_OK)
+        return st;
+    double xd[X_COUNT];
+    f16d_plant_out po;
+    f16d_plant_rhs(&sim->plant, sim->x, sim->u_eff, 0, xd, &po);
+    outputs_from_plant(&po, out);
+    return F16D_OK;
+}

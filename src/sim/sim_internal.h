@@ -1,0 +1,45 @@
+/*
+ * sim_internal.h — the simulation handle, shared by the driver (sim.c) and
+ * trim (trim.c). Everything the step loop touches lives in this one block:
+ * no allocation after f16d_sim_new.
+ */
+#ifndef F16D_SIM_INTERNAL_H
+#define F16D_SIM_INTERNAL_H
+
+#include <stdint.h>
+
+#include "damage/damage_effects.h"
+#include "f16damage.h"
+#include "model/plant.h"
+#include "sim/integrators.h"
+
+struct f16d_sim {
+    f16d_sim_config cfg;
+    f16d_aircraft *aircraft;   /* owned copy */
+    f16d_damage *damage;       /* owned */
+    f16d_damage_effects healthy; /* effects of the healthy aircraft */
+    uint64_t effects_version;  /* version the plant was last built from */
+    f16d_plant plant;
+    const f16d_stepper *stepper;
+
+    double x[X_COUNT];         /* state, internal units */
+    double u_cmd[U_COUNT];     /* commands (internal layout, split-stab) */
+    double u_eff[U_COUNT];     /* effective commands of the last step */
+
+    uint64_t steps;            /* steps taken since the time origin */
+    double t_origin_s;         /* time at steps == 0 */
+    double work[F16D_STEPPER_MAX_WORK * X_COUNT];
+    char err[512];
+};
+
+/* Formats the sim's last error and returns status. */
+f16d_status f16d_sim_fail(f16d_sim *sim, f16d_status status, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* Rebuilds the plant from the damage effects if they changed. */
+f16d_status f16d_sim_refresh_plant(f16d_sim *sim);
+
+#endif
