@@ -1,7 +1,7 @@
 /*
  * embedded.h — data compiled into the library at build time by
  * cmake/EmbedFiles.cmake: the built-in geometry (data/f16_sections.json)
- * and the pure-Lua library (lua/f16damage/*.lua).
+ * and the pure-Lua library (the .lua files of lua/f16damage/).
  */
 #ifndef F16D_EMBEDDED_H
 #define F16D_EMBEDDED_H
