@@ -1,0 +1,184 @@
+/*
+ * damage_internal.h — the private layout of f16d_aircraft and f16d_damage
+ * and the functions the damage files share. Nothing here is exported; the
+ * public API is include/f16damage.h, the plant's view is damage_effects.h.
+ *
+ * Spec symbols (SPEC-damage-math.md) keep their names in comments: f_s,
+ * m_s, A_s, c_s, r_s, I^loc_s, Cl_alpha_s, CD0_s, x^arm_s, S, b, cbar.
+ */
+#ifndef F16D_DAMAGE_INTERNAL_H
+#define F16D_DAMAGE_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cjson/cJSON.h>
+
+#include "damage/damage_effects.h"
+#include "f16damage.h"
+
+#define F16D_MAX_SECTIONS 256
+#define F16D_ERRMSG_MAX 512
+
+/* Section types and sides of the geometry table. */
+typedef enum { SEC_WING, SEC_STAB, SEC_VTAIL, SEC_CONTROL, SEC_FUSELAGE } f16d_sec_type;
+typedef enum { SIDE_LEFT, SIDE_RIGHT, SIDE_CENTER } f16d_sec_side;
+
+/* The five control surfaces an event or a section may name. */
+typedef enum {
+    SURF_STAB_LEFT = 0,
+    SURF_STAB_RIGHT = 1,
+    SURF_AILERON_LEFT = 2,
+    SURF_AILERON_RIGHT = 3,
+    SURF_RUDDER = 4,
+    SURF_COUNT = 5,
+    SURF_NONE = -1
+} f16d_surface;
+
+typedef struct f16d_section {
+    char name[F16D_NAME_MAX];
+    f16d_sec_type type;
+    f16d_sec_side side;
+    int control;          /* f16d_surface carried, or SURF_NONE */
+    double A;             /* A_s: area, m^2 */
+    double c;             /* c_s: chord, m */
+    double m;             /* m_s: mass, kg */
+    double r[3];          /* r_s: CG position, m (y_s = r[1] is the span station) */
+    double I[6];          /* I^loc_s: xx, yy, zz, xy, xz, yz about its own CG, kg m^2 */
+    double cla;           /* Cl_alpha,s: 1/rad */
+    double cd0;           /* CD0,s */
+    double x_arm;         /* x^arm_s: m */
+    int is_balance;
+} f16d_section;
+
+/* Mass properties by the specification's sums (not yet base-anchored). */
+typedef struct f16d_mass_sums {
+    double m;       /* m = sum m_eff + dm_struct */
+    double r_cg[3]; /* r_cg = sum m_eff r / sum m_eff + dr_struct */
+    double J[6];    /* xx, yy, zz, xy, xz, yz about r_cg, + dJ_struct */
+} f16d_mass_sums;
+
+/* The specification's aerodynamic aggregates S, b, cbar. */
+typedef struct f16d_aggregates {
+    double S, b, cbar;
+} f16d_aggregates;
+
+struct f16d_aircraft {
+    char name[96];
+    size_t n;                          /* N: number of sections */
+    f16d_section sec[F16D_MAX_SECTIONS];
+    /* Base plant constants (the healthy aircraft the plant models). */
+    double base_mass_kg, base_J[6];
+    double base_S_m2, base_b_m, base_cbar_m;
+    /* Healthy section values, fixed at load. */
+    f16d_mass_sums healthy;
+    f16d_aggregates healthy_agg;       /* S_base, b_half sum, cbar_base */
+    double S_base, b_base, cbar_base;  /* delta normalisation (spec) */
+};
+
+/* One entry of state.control_failures, in insertion order. */
+typedef struct f16d_ctl_entry {
+    int surface; /* f16d_surface */
+    f16d_failure_mode mode;
+    double jam_position_rad; /* u^jam */
+    double efficiency;       /* eta */
+    f16d_control_logic_fn fn; /* non-NULL: scripted control logic */
+    void *user;
+} f16d_ctl_entry;
+
+typedef struct f16d_pending {
+    f16d_event ev;
+    int fired;
+} f16d_pending;
+
+struct f16d_damage {
+    f16d_aircraft ac; /* own copy */
+    f16d_physics physics;
+
+    /* --- damage state D(t) --- */
+    double f[F16D_MAX_SECTIONS];   /* f_s: section loss fractions */
+    f16d_ctl_entry *ctl;           /* control_failures, insertion order */
+    size_t n_ctl, cap_ctl;
+    f16d_engine_state engine;      /* tau, hard_failure */
+    double dm_struct;              /* dm_struct, kg */
+    double dr_struct[3];           /* dr_struct, m */
+    double dJ_struct[6];           /* dJ_struct: xx, yy, zz, xy, xz, yz */
+
+    /* --- profile, injected events, log --- */
+    f16d_pending *prof;
+    size_t n_prof, cap_prof;
+    f16d_pending *inj;
+    size_t n_inj, cap_inj;
+    f16d_event_log_entry *log;
+    size_t n_log, cap_log;
+    f16d_event_callback cb;
+    void *cb_user;
+    int in_update; /* inside update/apply: callbacks may only schedule/inject */
+
+    /* --- cached results of the last recompute --- */
+    f16d_mass_sums sums;   /* spec sums now */
+    f16d_aggregates agg;   /* S, b, cbar now */
+    f16d_damage_effects fx;
+    uint64_t recomputes;
+
+    char errmsg[F16D_ERRMSG_MAX];
+};
+
+/* state.c */
+f16d_status f16d_dmg_fail(f16d_damage *d, f16d_status st, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+void f16d_dmg_clear_state(f16d_damage *d);
+/* Grows buf to hold need elements; returns the buffer (maybe moved) or
+ * NULL on allocation failure, when buf and *cap are unchanged. */
+void *f16d_dmg_grow(void *buf, size_t *cap, size_t need, size_t elem);
+
+/* geometry.c */
+f16d_status f16d_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, const char *src,
+                                     char *err, size_t err_len);
+int f16d_section_index_of(const f16d_aircraft *ac, const char *name);
+
+/* events.c */
+const char *f16d_event_type_name(f16d_event_type t);
+int f16d_event_type_from_name(const char *s);
+const char *f16d_failure_mode_name(f16d_failure_mode m);
+int f16d_failure_mode_from_name(const char *s);
+const char *f16d_surface_name(int surface);
+int f16d_surface_from_name(const char *s);
+const char *f16d_event_label(const f16d_event *ev);
+/* Validates ev against d's aircraft; message into d->errmsg. */
+f16d_status f16d_event_check(f16d_damage *d, const f16d_event *ev);
+/* Phi_e: applies a checked event to the state; describes the change. */
+f16d_status f16d_event_apply(f16d_damage *d, const f16d_event *ev, char *change, size_t cap);
+
+/* mass_props.c */
+void f16d_mass_sums_eval(const f16d_aircraft *ac, const double *f, double dm,
+                         const double *dr, const double *dJ, f16d_mass_sums *out);
+void f16d_aggregates_eval(const f16d_aircraft *ac, const double *f, f16d_aggregates *out);
+/* 1 if the tensor (xx, yy, zz, xy, xz, yz; products +integral) is
+ * positive semi-definite (definite if strict) and its principal moments
+ * satisfy the triangle inequality, within a relative tolerance. */
+int f16d_inertia_physical(const double J[6], int strict);
+
+/* aero_deltas.c */
+void f16d_deltas_coefficients(const f16d_aircraft *ac, const double *f, f16d_physics physics,
+                              f16d_damage_effects *fx);
+
+/* controls.c */
+void f16d_surface_effectiveness(const f16d_aircraft *ac, const double *f, f16d_physics physics,
+                                double eff[F16D_U_COUNT]);
+int f16d_surface_channel(int surface, size_t n);
+
+/* manager.c: recompute every cached effect from the state. */
+void f16d_dmg_recompute(f16d_damage *d);
+
+/* profile_json.c: event <-> JSON. */
+f16d_status f16d_event_from_cjson(const cJSON *obj, const char *ctx, f16d_event *ev, char *err,
+                                  size_t err_len);
+cJSON *f16d_event_to_cjson(const f16d_event *ev);
+/* Replaces d's profile by events (already checked); keeps it on failure. */
+f16d_status f16d_dmg_set_profile(f16d_damage *d, const f16d_event *events, size_t n);
+
+#endif

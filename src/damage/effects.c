@@ -1,0 +1,90 @@
+/*
+ * effects.c — apply_to_params: recomputes everything the plant reads
+ * (damage_effects.h) from the damage state, and the public readers of
+ * mass properties and reference geometry.
+ *
+ * Plant values are anchored on the base plant (DESIGN 4.5-4.6):
+ *   mass = base + (m_now - m_healthy), cg = r_cg,now - r_cg,healthy,
+ *   J = J_base + (J_now - J_healthy), X_ratio = X_now / X_healthy,
+ * so the healthy aircraft is the base plant bit for bit. O(N), no
+ * allocation (well under the 2 us budget for N = 13).
+ */
+#include <string.h>
+
+#include "damage/damage_internal.h"
+
+void f16d_dmg_recompute(f16d_damage *d)
+{
+    const f16d_aircraft *ac = &d->ac;
+    f16d_damage_effects *fx = &d->fx;
+    int k;
+
+    f16d_mass_sums_eval(ac, d->f, d->dm_struct, d->dr_struct, d->dJ_struct, &d->sums);
+    f16d_aggregates_eval(ac, d->f, &d->agg);
+
+    fx->mass_kg = ac->base_mass_kg + (d->sums.m - ac->healthy.m);
+    for (k = 0; k < 3; k++)
+        fx->cg_m[k] = d->sums.r_cg[k] - ac->healthy.r_cg[k];
+    for (k = 0; k < 6; k++)
+        fx->inertia_kgm2[k] = ac->base_J[k] + (d->sums.J[k] - ac->healthy.J[k]);
+
+    /* Ratios: aggregate now / aggregate healthy (1 when a healthy
+     * aggregate is 0, i.e. the aircraft has no such quantity). */
+    fx->S_ratio = ac->healthy_agg.S > 0.0 ? d->agg.S / ac->healthy_agg.S : 1.0;
+    fx->b_ratio = ac->healthy_agg.b > 0.0 ? d->agg.b / ac->healthy_agg.b : 1.0;
+    fx->cbar_ratio = ac->healthy_agg.cbar > 0.0 ? d->agg.cbar / ac->healthy_agg.cbar : 1.0;
+
+    f16d_deltas_coefficients(ac, d->f, d->physics, fx);
+    fx->thrust_factor = d->engine.hard_failure ? 0.0 : d->engine.thrust_factor;
+    f16d_surface_effectiveness(ac, d->f, d->physics, fx->surface_effectiveness);
+
+    fx->version++;
+    d->recomputes++;
+}
+
+const f16d_damage_effects *f16d_damage_effects_of(const f16d_damage *damage)
+{
+    return &damage->fx;
+}
+
+F16D_API uint64_t f16d_damage_recompute_count(const f16d_damage *damage)
+{
+    return damage != NULL ? damage->recomputes : 0;
+}
+
+F16D_API f16d_status f16d_damage_mass_properties(const f16d_damage *damage,
+                                                 f16d_mass_properties *out)
+{
+    if (damage == NULL || out == NULL)
+        return F16D_E_INVALID_ARG;
+    out->mass_kg = damage->fx.mass_kg;
+    memcpy(out->cg_m, damage->fx.cg_m, sizeof out->cg_m);
+    memcpy(out->inertia_kgm2, damage->fx.inertia_kgm2, sizeof out->inertia_kgm2);
+    return F16D_OK;
+}
+
+F16D_API f16d_status f16d_damage_geometry(const f16d_damage *damage, f16d_reference_geometry mode,
+                                          f16d_geometry *out)
+{
+    const f16d_aircraft *ac;
+    if (damage == NULL || out == NULL ||
+        (mode != F16D_REFGEOM_EFFECTIVE && mode != F16D_REFGEOM_BASE))
+        return F16D_E_INVALID_ARG;
+    ac = &damage->ac;
+    out->base_S_m2 = ac->base_S_m2;
+    out->base_b_m = ac->base_b_m;
+    out->base_cbar_m = ac->base_cbar_m;
+    if (mode == F16D_REFGEOM_EFFECTIVE) {
+        out->S_m2 = ac->base_S_m2 * damage->fx.S_ratio;
+        out->b_m = ac->base_b_m * damage->fx.b_ratio;
+        out->cbar_m = ac->base_cbar_m * damage->fx.cbar_ratio;
+    } else {
+        out->S_m2 = ac->base_S_m2;
+        out->b_m = ac->base_b_m;
+        out->cbar_m = ac->base_cbar_m;
+    }
+    out->sections_S_m2 = damage->agg.S;
+    out->sections_b_m = damage->agg.b;
+    out->sections_cbar_m = damage->agg.cbar;
+    return F16D_OK;
+}

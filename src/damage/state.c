@@ -1,0 +1,181 @@
+/*
+ * state.c — the damage handle: lifecycle, the per-handle error message,
+ * the physics variant, and read access to the damage state D(t)
+ * (section_loss f_s, control_failures, engine, structural) including the
+ * observation vector for learning agents.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "damage/damage_internal.h"
+
+f16d_status f16d_dmg_fail(f16d_damage *d, f16d_status st, const char *fmt, ...)
+{
+    va_list ap;
+    if (d == NULL)
+        return st;
+    va_start(ap, fmt);
+    vsnprintf(d->errmsg, sizeof d->errmsg, fmt, ap);
+    va_end(ap);
+    return st;
+}
+
+void *f16d_dmg_grow(void *buf, size_t *cap, size_t need, size_t elem)
+{
+    size_t nc;
+    void *nb;
+    if (need <= *cap && buf != NULL)
+        return buf;
+    nc = *cap < 8 ? 8 : *cap;
+    while (nc < need) {
+        if (nc > ((size_t)-1) / 2 / elem)
+            return NULL;
+        nc *= 2;
+    }
+    nb = realloc(buf, nc * elem);
+    if (nb == NULL)
+        return NULL;
+    *cap = nc;
+    return nb;
+}
+
+/* Healthy state; scripted control logic entries are configuration (like
+ * the profile) and are kept, in their order. */
+void f16d_dmg_clear_state(f16d_damage *d)
+{
+    size_t i, j = 0;
+    memset(d->f, 0, sizeof d->f);
+    for (i = 0; i < d->n_ctl; i++)
+        if (d->ctl[i].fn != NULL)
+            d->ctl[j++] = d->ctl[i];
+    d->n_ctl = j;
+    d->engine.thrust_factor = 1.0; /* tau */
+    d->engine.hard_failure = 0;
+    d->dm_struct = 0.0;
+    memset(d->dr_struct, 0, sizeof d->dr_struct);
+    memset(d->dJ_struct, 0, sizeof d->dJ_struct);
+}
+
+F16D_API f16d_status f16d_damage_new(f16d_damage **out, const f16d_aircraft *aircraft)
+{
+    f16d_damage *d;
+    if (out == NULL || aircraft == NULL || aircraft->n == 0 || aircraft->n > F16D_MAX_SECTIONS)
+        return F16D_E_INVALID_ARG;
+    d = calloc(1, sizeof *d);
+    if (d == NULL)
+        return F16D_E_NOMEM;
+    d->ac = *aircraft;
+    d->physics = F16D_PHYSICS_SEED;
+    f16d_dmg_clear_state(d);
+    f16d_dmg_recompute(d);
+    d->recomputes = 0; /* the initial evaluation is not an event recompute */
+    *out = d;
+    return F16D_OK;
+}
+
+F16D_API void f16d_damage_free(f16d_damage *damage)
+{
+    if (damage == NULL)
+        return;
+    free(damage->ctl);
+    free(damage->prof);
+    free(damage->inj);
+    free(damage->log);
+    free(damage);
+}
+
+F16D_API const char *f16d_damage_errmsg(const f16d_damage *damage)
+{
+    if (damage == NULL)
+        return "NULL damage handle";
+    return damage->errmsg;
+}
+
+F16D_API f16d_status f16d_damage_set_physics(f16d_damage *damage, f16d_physics physics)
+{
+    if (damage == NULL)
+        return F16D_E_INVALID_ARG;
+    if (physics != F16D_PHYSICS_SEED && physics != F16D_PHYSICS_CONSISTENT)
+        return f16d_dmg_fail(damage, F16D_E_INVALID_ARG, "physics %d is not seed (0) or "
+                             "consistent (1)", (int)physics);
+    if (physics == damage->physics)
+        return F16D_OK;
+    damage->physics = physics;
+    f16d_dmg_recompute(damage);
+    return F16D_OK;
+}
+
+F16D_API f16d_physics f16d_damage_physics(const f16d_damage *damage)
+{
+    return damage != NULL ? damage->physics : F16D_PHYSICS_SEED;
+}
+
+F16D_API const f16d_aircraft *f16d_damage_aircraft(const f16d_damage *damage)
+{
+    return damage != NULL ? &damage->ac : NULL;
+}
+
+/* ------------------------------------------------------------- reading */
+
+F16D_API f16d_status f16d_damage_section_loss(const f16d_damage *damage, const char *section,
+                                              double *f_out)
+{
+    int i;
+    if (damage == NULL || section == NULL || f_out == NULL)
+        return F16D_E_INVALID_ARG;
+    i = f16d_section_index_of(&damage->ac, section);
+    if (i < 0)
+        return F16D_E_UNKNOWN_NAME;
+    *f_out = damage->f[i];
+    return F16D_OK;
+}
+
+F16D_API f16d_status f16d_damage_engine(const f16d_damage *damage, f16d_engine_state *out)
+{
+    if (damage == NULL || out == NULL)
+        return F16D_E_INVALID_ARG;
+    *out = damage->engine;
+    return F16D_OK;
+}
+
+F16D_API size_t f16d_damage_control_failure_count(const f16d_damage *damage)
+{
+    return damage != NULL ? damage->n_ctl : 0;
+}
+
+F16D_API f16d_status f16d_damage_control_failure(const f16d_damage *damage, size_t i,
+                                                 f16d_control_failure_info *out)
+{
+    const f16d_ctl_entry *e;
+    if (damage == NULL || out == NULL || i >= damage->n_ctl)
+        return F16D_E_INVALID_ARG;
+    e = &damage->ctl[i];
+    memset(out, 0, sizeof *out);
+    snprintf(out->surface, sizeof out->surface, "%s", f16d_surface_name(e->surface));
+    out->mode = e->mode;
+    out->jam_position_rad = e->jam_position_rad;
+    out->efficiency = e->efficiency;
+    out->is_custom = e->fn != NULL;
+    return F16D_OK;
+}
+
+F16D_API f16d_status f16d_damage_observation(const f16d_damage *damage, double *obs, size_t n,
+                                             size_t *written)
+{
+    size_t i, need;
+    if (damage == NULL || obs == NULL)
+        return F16D_E_INVALID_ARG;
+    need = damage->ac.n + 1;
+    if (n < need)
+        return F16D_E_INVALID_ARG;
+    for (i = 0; i < damage->ac.n; i++)
+        obs[i] = damage->f[i]; /* f_s in geometry order */
+    /* The thrust factor the engine delivers (0 on a hard failure). */
+    obs[damage->ac.n] = damage->engine.hard_failure ? 0.0 : damage->engine.thrust_factor;
+    if (written != NULL)
+        *written = need;
+    return F16D_OK;
+}

@@ -1,0 +1,318 @@
+/*
+ * json_io.c — shared cJSON helpers (see json_io.h): bounded file reading,
+ * syntax errors located by line and column, typed getters with messages
+ * that name the source, the context, the field and the offending value.
+ */
+#include "io/json_io.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void f16d_json_errf(char *err, size_t err_len, const char *fmt, ...)
+{
+    va_list ap;
+    if (err == NULL || err_len == 0)
+        return;
+    va_start(ap, fmt);
+    vsnprintf(err, err_len, fmt, ap);
+    va_end(ap);
+}
+
+const char *f16d_json_type_name(const cJSON *item)
+{
+    if (item == NULL)
+        return "nothing";
+    if (cJSON_IsBool(item))
+        return "a boolean";
+    if (cJSON_IsNull(item))
+        return "null";
+    if (cJSON_IsNumber(item))
+        return "a number";
+    if (cJSON_IsString(item))
+        return "a string";
+    if (cJSON_IsArray(item))
+        return "an array";
+    if (cJSON_IsObject(item))
+        return "an object";
+    return "an invalid value";
+}
+
+/* ------------------------------------------------------------- files */
+
+f16d_status f16d_json_read_file(const char *path, size_t max_bytes, char **text_out,
+                                size_t *len_out, char *err, size_t err_len)
+{
+    FILE *fp;
+    char *buf;
+    size_t cap = 4096, len = 0;
+
+    if (path == NULL || text_out == NULL) {
+        f16d_json_errf(err, err_len, "no file name given");
+        return F16D_E_INVALID_ARG;
+    }
+    fp = fopen(path, "rb");
+    if (fp == NULL) {
+        f16d_json_errf(err, err_len, "%s: cannot open: %s", path, strerror(errno));
+        return F16D_E_IO;
+    }
+    buf = malloc(cap);
+    if (buf == NULL) {
+        fclose(fp);
+        f16d_json_errf(err, err_len, "%s: out of memory", path);
+        return F16D_E_NOMEM;
+    }
+    /* Read in growing chunks: works for pipes and files alike. */
+    for (;;) {
+        size_t got;
+        if (len + 1 >= cap) {
+            char *nb;
+            if (cap > max_bytes) {
+                free(buf);
+                fclose(fp);
+                f16d_json_errf(err, err_len, "%s: larger than the limit of %zu bytes", path,
+                               max_bytes);
+                return F16D_E_IO;
+            }
+            nb = realloc(buf, cap * 2);
+            if (nb == NULL) {
+                free(buf);
+                fclose(fp);
+                f16d_json_errf(err, err_len, "%s: out of memory", path);
+                return F16D_E_NOMEM;
+            }
+            buf = nb;
+            cap *= 2;
+        }
+        got = fread(buf + len, 1, cap - 1 - len, fp);
+        len += got;
+        if (got == 0)
+            break;
+    }
+    if (ferror(fp)) {
+        free(buf);
+        fclose(fp);
+        f16d_json_errf(err, err_len, "%s: read error", path);
+        return F16D_E_IO;
+    }
+    fclose(fp);
+    if (len > max_bytes) {
+        free(buf);
+        f16d_json_errf(err, err_len, "%s: larger than the limit of %zu bytes", path, max_bytes);
+        return F16D_E_IO;
+    }
+    buf[len] = '\0';
+    *text_out = buf;
+    if (len_out != NULL)
+        *len_out = len;
+    return F16D_OK;
+}
+
+f16d_status f16d_json_write_file(const char *path, const char *text, char *err, size_t err_len)
+{
+    FILE *fp;
+    size_t n;
+    if (path == NULL || text == NULL) {
+        f16d_json_errf(err, err_len, "no file name given");
+        return F16D_E_INVALID_ARG;
+    }
+    fp = fopen(path, "wb");
+    if (fp == NULL) {
+        f16d_json_errf(err, err_len, "%s: cannot write: %s", path, strerror(errno));
+        return F16D_E_IO;
+    }
+    n = strlen(text);
+    if (fwrite(text, 1, n, fp) != n || fputc('\n', fp) == EOF) {
+        fclose(fp);
+        f16d_json_errf(err, err_len, "%s: write error", path);
+        return F16D_E_IO;
+    }
+    if (fclose(fp) != 0) {
+        f16d_json_errf(err, err_len, "%s: write error", path);
+        return F16D_E_IO;
+    }
+    return F16D_OK;
+}
+
+/* ------------------------------------------------------------- parsing */
+
+f16d_status f16d_json_parse(const char *text, size_t len, const char *source, cJSON **out,
+                            char *err, size_t err_len)
+{
+    const char *end = NULL;
+    cJSON *root;
+    const char *src = source != NULL ? source : "<json>";
+
+    if (text == NULL || out == NULL) {
+        f16d_json_errf(err, err_len, "%s: no JSON text given", src);
+        return F16D_E_INVALID_ARG;
+    }
+    if (len > F16D_JSON_MAX_BYTES) {
+        f16d_json_errf(err, err_len, "%s: larger than the limit of %zu bytes", src,
+                       (size_t)F16D_JSON_MAX_BYTES);
+        return F16D_E_PARSE;
+    }
+    root = cJSON_ParseWithLengthOpts(text, len, &end, 0);
+    if (root == NULL) {
+        /* Locate the failure: cJSON reports where it stopped. */
+        size_t off = (end != NULL && end >= text) ? (size_t)(end - text) : 0, i;
+        unsigned line = 1, col = 1;
+        char near[24];
+        size_t k = 0;
+        if (off > len)
+            off = len;
+        for (i = 0; i < off; i++) {
+            if (text[i] == '\n') {
+                line++;
+                col = 1;
+            } else {
+                col++;
+            }
+        }
+        for (i = off; i < len && k + 1 < sizeof near && text[i] != '\n' && text[i] != '\0'; i++)
+            near[k++] = text[i];
+        near[k] = '\0';
+        if (k == 0)
+            f16d_json_errf(err, err_len, "%s:%u:%u: JSON syntax error at end of input", src,
+                           line, col);
+        else
+            f16d_json_errf(err, err_len, "%s:%u:%u: JSON syntax error near '%s'", src, line, col,
+                           near);
+        return F16D_E_PARSE;
+    }
+    *out = root;
+    return F16D_OK;
+}
+
+/* ------------------------------------------------------------- getters */
+
+static f16d_status missing(const cJSON *item, const char *field, int required, const char *ctx,
+                           char *err, size_t err_len)
+{
+    (void)item;
+    if (!required)
+        return F16D_OK;
+    f16d_json_errf(err, err_len, "%s: field '%s' is missing", ctx, field);
+    return F16D_E_PARSE;
+}
+
+f16d_status f16d_json_get_number(const cJSON *obj, const char *field, int required,
+                                 const char *ctx, double *out, char *err, size_t err_len)
+{
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, field);
+    if (it == NULL)
+        return missing(it, field, required, ctx, err, err_len);
+    if (!cJSON_IsNumber(it)) {
+        f16d_json_errf(err, err_len, "%s: field '%s': expected a number, got %s", ctx, field,
+                       f16d_json_type_name(it));
+        return F16D_E_PARSE;
+    }
+    if (!isfinite(it->valuedouble)) {
+        f16d_json_errf(err, err_len, "%s: field '%s': %g is not a finite number", ctx, field,
+                       it->valuedouble);
+        return F16D_E_PARSE;
+    }
+    *out = it->valuedouble;
+    return F16D_OK;
+}
+
+f16d_status f16d_json_get_string(const cJSON *obj, const char *field, int required,
+                                 const char *ctx, char *out, size_t cap, char *err,
+                                 size_t err_len)
+{
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, field);
+    size_t n;
+    if (it == NULL)
+        return missing(it, field, required, ctx, err, err_len);
+    if (!cJSON_IsString(it) || it->valuestring == NULL) {
+        f16d_json_errf(err, err_len, "%s: field '%s': expected a string, got %s", ctx, field,
+                       f16d_json_type_name(it));
+        return F16D_E_PARSE;
+    }
+    n = strlen(it->valuestring);
+    if (n + 1 > cap) {
+        f16d_json_errf(err, err_len, "%s: field '%s': string longer than %zu bytes", ctx, field,
+                       cap - 1);
+        return F16D_E_PARSE;
+    }
+    memcpy(out, it->valuestring, n + 1);
+    return F16D_OK;
+}
+
+f16d_status f16d_json_get_bool(const cJSON *obj, const char *field, int required,
+                               const char *ctx, int *out, char *err, size_t err_len)
+{
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, field);
+    if (it == NULL)
+        return missing(it, field, required, ctx, err, err_len);
+    if (cJSON_IsBool(it)) {
+        *out = cJSON_IsTrue(it) ? 1 : 0;
+        return F16D_OK;
+    }
+    if (cJSON_IsNumber(it) && (it->valuedouble == 0.0 || it->valuedouble == 1.0)) {
+        *out = it->valuedouble == 1.0;
+        return F16D_OK;
+    }
+    f16d_json_errf(err, err_len, "%s: field '%s': expected true or false, got %s", ctx, field,
+                   f16d_json_type_name(it));
+    return F16D_E_PARSE;
+}
+
+f16d_status f16d_json_get_vector(const cJSON *obj, const char *field, int required,
+                                 const char *ctx, double *out, size_t n, char *err,
+                                 size_t err_len)
+{
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, field);
+    const cJSON *el;
+    double tmp[16];
+    size_t i = 0;
+    if (it == NULL)
+        return missing(it, field, required, ctx, err, err_len);
+    if (!cJSON_IsArray(it) || n > 16 || (size_t)cJSON_GetArraySize(it) != n) {
+        f16d_json_errf(err, err_len, "%s: field '%s': expected an array of %zu numbers, got %s",
+                       ctx, field, n, f16d_json_type_name(it));
+        return F16D_E_PARSE;
+    }
+    cJSON_ArrayForEach(el, it)
+    {
+        if (!cJSON_IsNumber(el) || !isfinite(el->valuedouble)) {
+            f16d_json_errf(err, err_len, "%s: field '%s': element %zu is not a finite number",
+                           ctx, field, i);
+            return F16D_E_PARSE;
+        }
+        tmp[i++] = el->valuedouble;
+    }
+    memcpy(out, tmp, n * sizeof *out);
+    return F16D_OK;
+}
+
+f16d_status f16d_json_check_fields(const cJSON *obj, const char *const *allowed,
+                                   const char *ctx, char *err, size_t err_len)
+{
+    const cJSON *it;
+    cJSON_ArrayForEach(it, obj)
+    {
+        const char *const *a;
+        int ok = 0;
+        for (a = allowed; *a != NULL; a++) {
+            if (it->string != NULL && strcmp(it->string, *a) == 0) {
+                ok = 1;
+                break;
+            }
+        }
+        if (!ok) {
+            f16d_json_errf(err, err_len, "%s: unknown field '%s'", ctx,
+                           it->string != NULL ? it->string : "?");
+            return F16D_E_PARSE;
+        }
+    }
+    return F16D_OK;
+}
+
+cJSON *f16d_json_add_number(cJSON *obj, const char *name, double v)
+{
+    return cJSON_AddNumberToObject(obj, name, v);
+}

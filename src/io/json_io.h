@@ -1,0 +1,70 @@
+/*
+ * json_io.h — shared cJSON helpers for every JSON reader of the library:
+ * reading a file with a size limit, parsing with the line:column of a
+ * syntax error, and typed field getters whose messages name the source,
+ * the context (e.g. "section 'left_tip'") and the field with its value.
+ *
+ * Every function writes a complete, NUL-terminated message into err (when
+ * err_len > 0) on failure and returns an f16d_status; outputs are untouched
+ * on failure.
+ */
+#ifndef F16D_JSON_IO_H
+#define F16D_JSON_IO_H
+
+#include <stddef.h>
+
+#include <cjson/cJSON.h>
+
+#include "f16damage.h"
+
+/* Largest JSON file any loader accepts (geometry, profiles, snapshots). */
+#define F16D_JSON_MAX_BYTES ((size_t)16 * 1024 * 1024)
+
+/* Reads a whole file (at most max_bytes) into a NUL-terminated buffer the
+ * caller frees with free(). F16D_E_IO when unreadable or too large. */
+f16d_status f16d_json_read_file(const char *path, size_t max_bytes, char **text_out,
+                                size_t *len_out, char *err, size_t err_len);
+
+/* Parses len bytes of JSON. On a syntax error the message is
+ * "source:line:col: JSON syntax error near '...'" and F16D_E_PARSE. */
+f16d_status f16d_json_parse(const char *text, size_t len, const char *source, cJSON **out,
+                            char *err, size_t err_len);
+
+/* Writes text to path (F16D_E_IO naming the path on failure). */
+f16d_status f16d_json_write_file(const char *path, const char *text, char *err, size_t err_len);
+
+/* Field getters. obj must be an object; ctx prefixes messages (e.g.
+ * "geom.json: section 'left_tip'"). With required == 0 a missing field
+ * leaves *out untouched and returns F16D_OK. Numbers must be finite. */
+f16d_status f16d_json_get_number(const cJSON *obj, const char *field, int required,
+                                 const char *ctx, double *out, char *err, size_t err_len);
+/* Copies a string of at most cap-1 bytes (longer is an error). */
+f16d_status f16d_json_get_string(const cJSON *obj, const char *field, int required,
+                                 const char *ctx, char *out, size_t cap, char *err,
+                                 size_t err_len);
+/* A boolean (true/false, or the numbers 0 and 1). */
+f16d_status f16d_json_get_bool(const cJSON *obj, const char *field, int required,
+                               const char *ctx, int *out, char *err, size_t err_len);
+/* An array of exactly n finite numbers. */
+f16d_status f16d_json_get_vector(const cJSON *obj, const char *field, int required,
+                                 const char *ctx, double *out, size_t n, char *err,
+                                 size_t err_len);
+/* Rejects members of obj not named in allowed (NULL-terminated), so a
+ * misspelt field is reported rather than ignored. */
+f16d_status f16d_json_check_fields(const cJSON *obj, const char *const *allowed,
+                                   const char *ctx, char *err, size_t err_len);
+
+/* A short description of a JSON value's type for messages ("string"...). */
+const char *f16d_json_type_name(const cJSON *item);
+
+/* snprintf into err, safe for err == NULL or err_len == 0. */
+void f16d_json_errf(char *err, size_t err_len, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* Adds a number, failing (NULL) on allocation failure. */
+cJSON *f16d_json_add_number(cJSON *obj, const char *name, double v);
+
+#endif
