@@ -85,6 +85,31 @@ static void default_state(f16d_sim *sim)
     memcpy(sim->u_eff, sim->u_cmd, sizeof sim->u_eff);
 }
 
+/*
+ * physics "consistent": the deltas are normalised by the healthy section
+ * aggregates (S_base, b_base, cbar_base of the specification) but the plant
+ * dimensionalises coefficients with its own S, b, cbar (effective or base).
+ * Re-normalise them so that q * S * b * dMx is the moment the strip theory
+ * computed, q * S_base * b_base * dMx (docs/physics.md, "Delta
+ * normalisation"). With no wing area left there is no reference area and
+ * no aerodynamic force at all, so the deltas are moot.
+ */
+static void rescale_deltas(const f16d_sim *sim, f16d_plant *p)
+{
+    const f16d_geometry *g = &sim->healthy_geometry;
+    const double S = p->S_ft2 * F16D_M_PER_FT * F16D_M_PER_FT;
+    const double b = p->b_ft * F16D_M_PER_FT, c = p->cbar_ft * F16D_M_PER_FT;
+    const double kF = S > 0.0 ? g->sections_S_m2 / S : 0.0;
+    const double kb = b > 0.0 ? g->sections_b_m / b : 0.0;
+    const double kc = c > 0.0 ? g->sections_cbar_m / c : 0.0;
+    p->Cy_alpha *= kF;
+    p->Cx0 *= kF;
+    p->Cz_beta *= kF;
+    p->Mx_alpha *= kF * kb;
+    p->Mz0 *= kF * kb;
+    p->My_alpha *= kF * kc;
+}
+
 f16d_status f16d_sim_refresh_plant(f16d_sim *sim)
 {
     const f16d_damage_effects *e = f16d_damage_effects_of(sim->damage);
@@ -98,6 +123,8 @@ f16d_status f16d_sim_refresh_plant(f16d_sim *sim)
                              "damage leaves no physical aircraft (mass %.6g kg, inertia "
                              "singular or not positive)",
                              e->mass_kg);
+    if (f16d_damage_physics(sim->damage) == F16D_PHYSICS_CONSISTENT)
+        rescale_deltas(sim, &p);
     sim->plant = p;
     sim->effects_version = e->version;
     return F16D_OK;
@@ -152,6 +179,7 @@ f16d_status f16d_sim_new(f16d_sim **out, const f16d_sim_config *cfg_in)
     sim->cfg = cfg;
     sim->stepper = stepper_of(cfg.integrator);
     sim->healthy = *f16d_damage_effects_of(sim->damage);
+    (void)f16d_damage_geometry(sim->damage, F16D_REFGEOM_BASE, &sim->healthy_geometry);
     f16d_plant_init(&sim->plant, cfg.xcg);
     sim->plant.constant_airspeed = cfg.constant_airspeed;
     sim->effects_version = sim->healthy.version;

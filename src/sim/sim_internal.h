@@ -18,6 +18,7 @@ struct f16d_sim {
     f16d_aircraft *aircraft;   /* owned copy */
     f16d_damage *damage;       /* owned */
     f16d_damage_effects healthy; /* effects of the healthy aircraft */
+    f16d_geometry healthy_geometry; /* section aggregates healthy (delta normalisation) */
     uint64_t effects_version;  /* version the plant was last built from */
     f16d_plant plant;
     const f16d_stepper *stepper;

@@ -1,0 +1,228 @@
+/*
+ * test_coupling.c — the damage subsystem coupled into the plant (issue 3,
+ * DESIGN 1 and 4): bit-identity with the healthy baseline, event timing in
+ * the step loop, recompute only on event steps, physics sanity of the
+ * presets under both physics variants, damaged trim.
+ */
+#include "test_util.h"
+
+#include <string.h>
+
+#include "f16damage.h"
+
+static f16d_sim *trimmed_sim(f16d_physics physics)
+{
+    f16d_sim_config cfg;
+    f16d_sim_config_default(&cfg);
+    cfg.physics = physics;
+    f16d_sim *sim = NULL;
+    assert_int_equal(f16d_sim_new(&sim, &cfg), F16D_OK);
+    f16d_trim_request q;
+    memset(&q, 0, sizeof q);
+    q.altitude_m = 3000.0;
+    q.airspeed_mps = 150.0;
+    f16d_trim_result r;
+    assert_int_equal(f16d_sim_trim(sim, &q, &r), F16D_OK);
+    return sim;
+}
+
+static void state_of(f16d_sim *sim, f16d_state *s)
+{
+    assert_int_equal(f16d_sim_get_state(sim, s), F16D_OK);
+}
+
+/* An empty profile gives a trajectory bit-for-bit equal to no damage. */
+static void empty_profile_should_be_bit_identical_to_no_damage(void **state)
+{
+    (void)state;
+    f16d_sim *a = trimmed_sim(F16D_PHYSICS_SEED), *b = trimmed_sim(F16D_PHYSICS_SEED);
+    const char *empty = "{\"events\": []}";
+    assert_int_equal(f16d_damage_parse_profile(f16d_sim_damage(b), empty, strlen(empty), "empty"),
+                     F16D_OK);
+    for (int k = 0; k < 2000; k++) {
+        assert_int_equal(f16d_sim_step(a, 1), F16D_OK);
+        assert_int_equal(f16d_sim_step(b, 1), F16D_OK);
+        f16d_state sa, sb;
+        state_of(a, &sa);
+        state_of(b, &sb);
+        assert_memory_equal(&sa, &sb, sizeof sa);
+    }
+    assert_int_equal((int)f16d_damage_recompute_count(f16d_sim_damage(b)), 0);
+    f16d_sim_free(a);
+    f16d_sim_free(b);
+}
+
+/* WING_STRIKE_LEFT_TIP (t = 10 s): every step before the one containing
+ * t = 10 s is bit-identical to the healthy run; the step ending at exactly
+ * 10 s is the first to differ; one recompute in 20 s. */
+static void wing_strike_should_change_nothing_before_its_step(void **state)
+{
+    (void)state;
+    f16d_sim *h = trimmed_sim(F16D_PHYSICS_SEED), *d = trimmed_sim(F16D_PHYSICS_SEED);
+    f16d_damage *dmg = f16d_sim_damage(d);
+    assert_int_equal(f16d_damage_load_preset(dmg, "WING_STRIKE_LEFT_TIP"), F16D_OK);
+    for (int k = 1; k <= 2000; k++) {
+        assert_int_equal(f16d_sim_step(h, 1), F16D_OK);
+        assert_int_equal(f16d_sim_step(d, 1), F16D_OK);
+        f16d_state sh, sd;
+        state_of(h, &sh);
+        state_of(d, &sd);
+        if (k < 1000) {
+            assert_memory_equal(&sh, &sd, sizeof sh);
+            assert_int_equal((int)f16d_damage_log_count(dmg), 0);
+        } else if (k == 1000) {
+            /* the event's window is (9.99, 10.0]: it acts for this whole step */
+            assert_true(memcmp(&sh, &sd, sizeof sh) != 0);
+            assert_int_equal((int)f16d_damage_log_count(dmg), 1);
+            f16d_event_log_entry e;
+            assert_int_equal(f16d_damage_log_entry(dmg, 0, &e), F16D_OK);
+            assert_true(e.time_s == 10.0);
+        }
+    }
+    assert_int_equal((int)f16d_damage_log_count(dmg), 1);
+    assert_int_equal((int)f16d_damage_recompute_count(dmg), 1);
+    f16d_sim_free(h);
+    f16d_sim_free(d);
+}
+
+/* The plant uses the damaged mass: m = 9295.48 - 100 kg for left_tip 1.0. */
+static void plant_should_use_damaged_mass_properties(void **state)
+{
+    (void)state;
+    f16d_sim *sim = trimmed_sim(F16D_PHYSICS_SEED);
+    f16d_damage *dmg = f16d_sim_damage(sim);
+    f16d_mass_properties m0, m1;
+    assert_int_equal(f16d_damage_mass_properties(dmg, &m0), F16D_OK);
+    assert_close(m0.mass_kg, 636.9426751592357 * 14.5939029372, 1e-6);
+    assert_int_equal(f16d_damage_load_preset(dmg, "WING_STRIKE_LEFT_TIP"), F16D_OK);
+    assert_int_equal(f16d_sim_run_until(sim, 10.0), F16D_OK);
+    assert_int_equal(f16d_damage_mass_properties(dmg, &m1), F16D_OK);
+    assert_close(m1.mass_kg, m0.mass_kg - 100.0, 1e-9);
+    /* CG moves right, towards the intact wing: y = 100 kg * 4.3 m / m1 */
+    assert_close(m1.cg_m[1], 100.0 * 4.3 / (m0.mass_kg - 100.0), 1e-6);
+    f16d_sim_free(sim);
+}
+
+static double roll_rate_after(f16d_physics physics, const char *preset, double t_end)
+{
+    f16d_sim *sim = trimmed_sim(physics);
+    assert_int_equal(f16d_damage_load_preset(f16d_sim_damage(sim), preset), F16D_OK);
+    assert_int_equal(f16d_sim_run_until(sim, t_end), F16D_OK);
+    f16d_state s;
+    state_of(sim, &s);
+    f16d_sim_free(sim);
+    return s.p_rps;
+}
+
+/* From trim at 3000 m, 150 m/s, controls held: a roll rate builds within
+ * 3 s of the left-tip strike. Seed: the specification's dMx (positive for a
+ * left loss) and the CG shift to the right both roll right: p > 0.
+ * Consistent: the tip's lost lift rolls left, -q*dL*y = -5.5 kN m at trim
+ * (alpha 3.54 deg, q 10.24 kPa), against the CG shift's +L*dy_cg =
+ * +90.2 kN * 0.0468 m = +4.2 kN m (docs/physics.md): p < 0. */
+static void wing_strike_should_build_a_roll_rate_in_both_variants(void **state)
+{
+    (void)state;
+    double p_seed = roll_rate_after(F16D_PHYSICS_SEED, "WING_STRIKE_LEFT_TIP", 13.0);
+    double p_cons = roll_rate_after(F16D_PHYSICS_CONSISTENT, "WING_STRIKE_LEFT_TIP", 13.0);
+    print_message("roll rate 3 s after WING_STRIKE_LEFT_TIP: seed %+.4f, consistent %+.4f rad/s\n",
+                  p_seed, p_cons);
+    assert_true(p_seed > 0.02);
+    assert_true(p_cons < -0.005);
+    /* and nothing before the strike */
+    assert_true(fabs(roll_rate_after(F16D_PHYSICS_SEED, "WING_STRIKE_LEFT_TIP", 9.99)) < 1e-6);
+}
+
+/* ENGINE_FLAMEOUT (t = 5 s): thrust 0, the aircraft decelerates. */
+static void flameout_should_decelerate(void **state)
+{
+    (void)state;
+    for (int v = 0; v < 2; v++) {
+        f16d_sim *sim = trimmed_sim((f16d_physics)v);
+        assert_int_equal(f16d_damage_load_preset(f16d_sim_damage(sim), "ENGINE_FLAMEOUT"), F16D_OK);
+        f16d_state s5, s15;
+        assert_int_equal(f16d_sim_run_until(sim, 5.0), F16D_OK);
+        state_of(sim, &s5);
+        assert_int_equal(f16d_sim_run_until(sim, 15.0), F16D_OK);
+        state_of(sim, &s15);
+        f16d_outputs o;
+        assert_int_equal(f16d_sim_outputs(sim, &o), F16D_OK);
+        assert_true(o.thrust_N == 0.0 && o.thrust_base_N != 0.0);
+        assert_true(s15.airspeed_mps < s5.airspeed_mps - 1.0);
+        f16d_sim_free(sim);
+    }
+}
+
+/* RUDDER_LOST (t = 5 s): the rudder stays at zero whatever the command. */
+static void lost_rudder_should_stay_at_zero(void **state)
+{
+    (void)state;
+    f16d_sim *sim = trimmed_sim(F16D_PHYSICS_SEED);
+    assert_int_equal(f16d_damage_load_preset(f16d_sim_damage(sim), "RUDDER_LOST"), F16D_OK);
+    assert_int_equal(f16d_sim_run_until(sim, 5.0), F16D_OK);
+    f16d_controls c;
+    f16d_sim_get_controls(sim, &c);
+    c.rudder_rad = 0.3;
+    assert_int_equal(f16d_sim_set_controls(sim, &c), F16D_OK);
+    for (int k = 0; k < 300; k++) {
+        assert_int_equal(f16d_sim_step(sim, 1), F16D_OK);
+        f16d_state s;
+        state_of(sim, &s);
+        assert_true(s.rudder_rad == 0.0);
+        f16d_controls e;
+        f16d_sim_get_effective_controls(sim, &e);
+        assert_true(e.rudder_rad == 0.0);
+    }
+    f16d_sim_free(sim);
+}
+
+/* Damaged trim: straight, wings-level flight after the left-tip strike
+ * needs lateral controls; a jammed elevator cannot trim a speed whose
+ * elevator differs from the jam, and says so. */
+static void damaged_trim_should_solve_or_report(void **state)
+{
+    (void)state;
+    for (int v = 0; v < 2; v++) {
+        f16d_sim *sim = trimmed_sim((f16d_physics)v);
+        f16d_damage *dmg = f16d_sim_damage(sim);
+        assert_int_equal(f16d_damage_load_preset(dmg, "WING_STRIKE_LEFT_TIP"), F16D_OK);
+        assert_int_equal(f16d_damage_update(dmg, 0.0, 10.0, NULL), F16D_OK);
+        f16d_trim_request q;
+        memset(&q, 0, sizeof q);
+        q.altitude_m = 3000.0;
+        q.airspeed_mps = 150.0;
+        f16d_trim_result r;
+        assert_int_equal(f16d_sim_trim(sim, &q, &r), F16D_OK);
+        assert_true(fabs(r.controls.aileron_rad) > 1e-4);
+        f16d_state xd;
+        assert_int_equal(f16d_sim_derivatives(sim, &r.state, &r.controls, 1, &xd, NULL), F16D_OK);
+        assert_true(fabs(xd.p_rps) < 1e-6 && fabs(xd.q_rps) < 1e-6 && fabs(xd.r_rps) < 1e-6);
+        print_message("damaged trim (%s): aileron %.3f deg, rudder %.3f deg, beta %.3f deg\n",
+                      v ? "consistent" : "seed", r.controls.aileron_rad * 57.29578,
+                      r.controls.rudder_rad * 57.29578, r.state.beta_rad * 57.29578);
+        f16d_sim_free(sim);
+    }
+    f16d_sim *sim = trimmed_sim(F16D_PHYSICS_SEED);
+    f16d_damage *dmg = f16d_sim_damage(sim);
+    assert_int_equal(f16d_damage_load_preset(dmg, "ELEVATOR_JAM_PITCH_UP"), F16D_OK);
+    assert_int_equal(f16d_damage_update(dmg, 0.0, 5.0, NULL), F16D_OK);
+    f16d_trim_request q = {3000.0, 150.0, 0.0, 0.0, 0, 0};
+    f16d_trim_result r;
+    assert_int_not_equal(f16d_sim_trim(sim, &q, &r), F16D_OK);
+    assert_int_not_equal(r.status, F16D_OK);
+    f16d_sim_free(sim);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(empty_profile_should_be_bit_identical_to_no_damage),
+        cmocka_unit_test(wing_strike_should_change_nothing_before_its_step),
+        cmocka_unit_test(plant_should_use_damaged_mass_properties),
+        cmocka_unit_test(wing_strike_should_build_a_roll_rate_in_both_variants),
+        cmocka_unit_test(flameout_should_decelerate),
+        cmocka_unit_test(lost_rudder_should_stay_at_zero),
+        cmocka_unit_test(damaged_trim_should_solve_or_report),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
