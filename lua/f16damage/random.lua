@@ -1,0 +1,47 @@
+-- f16damage.random: Monte-Carlo helpers over the seeded random profile
+-- generator. montecarlo{n=, seed=, setup=fn(seed) -> sim, until_s=,
+-- spec={...random_profile fields}, measure=fn(sim, summary) -> value}
+-- runs n sims whose profiles come from seeds seed, seed+1, ... (same seeds,
+-- same profiles on every machine) and returns the values and statistics.
+local M = {}
+
+local function stats(values)
+  local n, sum, mn, mx = #values, 0, math.huge, -math.huge
+  for _, v in ipairs(values) do
+    sum = sum + v
+    if v < mn then mn = v end
+    if v > mx then mx = v end
+  end
+  local mean = n > 0 and sum / n or 0 / 0
+  local var = 0
+  for _, v in ipairs(values) do var = var + (v - mean) ^ 2 end
+  return { n = n, mean = mean, min = mn, max = mx, std = n > 1 and math.sqrt(var / (n - 1)) or 0 }
+end
+M.stats = stats
+
+function M.montecarlo(o)
+  assert(type(o) == "table", "montecarlo: options table expected")
+  assert(type(o.setup) == "function", "montecarlo: setup(seed) -> sim required")
+  assert(type(o.measure) == "function", "montecarlo: measure(sim, summary) -> number required")
+  local n = o.n or 10
+  local seed0 = o.seed or require("f16damage").seed()
+  local values, profiles = {}, {}
+  for i = 1, n do
+    local seed = seed0 + i - 1
+    local sim = o.setup(seed)
+    local spec = {}
+    for k, v in pairs(o.spec or {}) do spec[k] = v end
+    spec.seed = seed
+    profiles[i] = sim:random_profile(spec)
+    local summary = sim:run { until_s = o.until_s or 20, every = o.every or 10 }
+    local v = o.measure(sim, summary)
+    if type(v) ~= "number" then error(("montecarlo: measure returned %s, number expected"):format(type(v)), 2) end
+    values[i] = v
+    sim:close()
+  end
+  local s = stats(values)
+  s.values, s.profiles = values, profiles
+  return s
+end
+
+return M

@@ -1,0 +1,356 @@
+/*
+ * l_callbacks.c — Lua code the engine runs at step boundaries:
+ *   sim:when(predicate, event_or_fn, {persistent=, continuous=, delay=})
+ *   sim:on_step(fn(state) -> commands or nil)
+ *   sim:on_event(fn(event, state))
+ *   sim:control_logic(surface, fn(t, u_cmd, state) -> u_eff)
+ * Triggers and on_step run from the binding (a Lua frame), so their errors
+ * propagate normally. on_event and control logic are called by the C
+ * engine: they run under lua_pcall, a failure is stored in the sim and
+ * reported as F16D_E_CALLBACK, and the binding raises it once the engine
+ * call has returned — no longjmp ever crosses an engine frame.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "l_internal.h"
+
+int l_pcall_msgh(lua_State *L)
+{
+    const char *msg = lua_tostring(L, 1);
+    if (!msg) {
+        if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING)
+            return 1;
+        msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+    }
+    luaL_traceback(L, L, msg, 1);
+    return 1;
+}
+
+int l_callbacks_active(const l_sim *s)
+{
+    return s->on_step_ref != LUA_NOREF || s->n_triggers > 0;
+}
+
+/* ---------------------------------------------------------- engine-side calls */
+/* Calls the function below nargs arguments under pcall; on failure stores
+ * "what: message" for l_sim_raise and returns 0. */
+static int protected_call(lua_State *L, l_sim *s, int nargs, int nres, const char *what)
+{
+    int rc = lua_pcall(L, nargs, nres, 0);
+    if (rc != LUA_OK) {
+        const char *m = lua_tostring(L, -1);
+        snprintf(s->cb_err, sizeof s->cb_err, "%s: %s", what, m ? m : "(non-string error)");
+        s->cb_err_set = 1;
+        lua_pop(L, 1);
+        return 0;
+    }
+    return 1;
+}
+
+static f16d_status logic_fn(void *user, double t_s, int channel, double u_in, double *u_out)
+{
+    l_logic *lg = (l_logic *)user;
+    l_sim *s = lg->owner;
+    lua_State *L;
+    char what[96];
+    (void)channel;
+    if (!s || s->closed || s->cb_err_set)
+        return F16D_E_CALLBACK;
+    L = s->L;
+    if (!lua_checkstack(L, 8))
+        return F16D_E_NOMEM;
+    snprintf(what, sizeof what, "control_logic(%s)", lg->surface);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, lg->fn_ref);
+    lua_pushnumber(L, t_s);
+    lua_pushnumber(L, u_in);
+    l_sim_push_self(L, s);
+    l_stateview_push(L, -1);
+    lua_remove(L, -2);
+    if (!protected_call(L, s, 3, 1, what))
+        return F16D_E_CALLBACK;
+    int isnum = 0;
+    double v = lua_tonumberx(L, -1, &isnum);
+    if (!isnum || lua_type(L, -1) != LUA_TNUMBER || !isfinite(v)) {
+        snprintf(s->cb_err, sizeof s->cb_err, "%s must return a finite number, got %s", what,
+                 lua_type(L, -1) == LUA_TNUMBER ? "a non-finite number" : luaL_typename(L, -1));
+        s->cb_err_set = 1;
+        lua_pop(L, 1);
+        return F16D_E_CALLBACK;
+    }
+    lua_pop(L, 1);
+    *u_out = v;
+    return F16D_OK;
+}
+
+static void event_cb(void *user, const f16d_event_log_entry *entry)
+{
+    l_sim *s = (l_sim *)user;
+    if (!s || s->closed || s->cb_err_set || s->on_event_ref == LUA_NOREF)
+        return;
+    lua_State *L = s->L;
+    if (!lua_checkstack(L, 8))
+        return;
+    lua_rawgeti(L, LUA_REGISTRYINDEX, s->on_event_ref);
+    l_event_push(L, &entry->event);
+    lua_pushnumber(L, entry->time_s);
+    lua_setfield(L, -2, "fired_at");
+    lua_pushstring(L, entry->change);
+    lua_setfield(L, -2, "change");
+    l_sim_push_self(L, s);
+    l_stateview_push(L, -1);
+    lua_remove(L, -2);
+    protected_call(L, s, 2, 0, "on_event");
+}
+
+/* ---------------------------------------------------------- methods */
+static int set_ref(lua_State *L, int *ref, int idx)
+{
+    luaL_unref(L, LUA_REGISTRYINDEX, *ref);
+    *ref = LUA_NOREF;
+    if (!lua_isnil(L, idx)) {
+        lua_pushvalue(L, idx);
+        *ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    }
+    return 0;
+}
+
+/* sim:on_step(fn or nil) */
+static int m_on_step(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    if (!lua_isnil(L, 2))
+        luaL_checktype(L, 2, LUA_TFUNCTION);
+    return set_ref(L, &s->on_step_ref, 2);
+}
+
+/* sim:on_event(fn or nil) */
+static int m_on_event(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    if (!lua_isnil(L, 2))
+        luaL_checktype(L, 2, LUA_TFUNCTION);
+    set_ref(L, &s->on_event_ref, 2);
+    f16d_damage_set_callback(s->damage, s->on_event_ref == LUA_NOREF ? NULL : event_cb, s);
+    return 0;
+}
+
+/* sim:when(predicate, event_or_fn[, {persistent=, continuous=, delay=}])
+ * -> trigger index. Once by default; persistent re-arms when the predicate
+ * goes false; continuous fires at every step while true; delay (s) fires
+ * that long after it became true. An event is injected at the current
+ * time, so it fires in the next step's window like a scheduled one. */
+static int m_when(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    l_trigger tr;
+    memset(&tr, 0, sizeof tr);
+    luaL_checktype(L, 2, LUA_TFUNCTION);
+    tr.action_ref = LUA_NOREF;
+    if (!lua_isfunction(L, 3))
+        l_event_check(L, 3, &tr.event);
+    if (!lua_isnoneornil(L, 4)) {
+        luaL_checktype(L, 4, LUA_TTABLE);
+        lua_getfield(L, 4, "persistent");
+        tr.persistent = lua_toboolean(L, -1);
+        lua_getfield(L, 4, "continuous");
+        tr.continuous = lua_toboolean(L, -1);
+        lua_getfield(L, 4, "delay");
+        if (!lua_isnil(L, -1) && !lua_isnumber(L, -1))
+            return luaL_error(L, "when: option 'delay' must be a number of seconds");
+        tr.delay_s = lua_tonumber(L, -1);
+        lua_pop(L, 3);
+        if (!(tr.delay_s >= 0.0) || !isfinite(tr.delay_s))
+            return luaL_error(L, "when: option 'delay' must be >= 0");
+    }
+    if (l_sim_healthy_run(L)) {
+        lua_pushinteger(L, 0);
+        return 1;
+    }
+    if (s->n_triggers == s->cap_triggers) {
+        size_t cap = s->cap_triggers ? 2 * s->cap_triggers : 4;
+        l_trigger *p = (l_trigger *)realloc(s->triggers, cap * sizeof *p);
+        if (!p)
+            return luaL_error(L, "when: not enough memory");
+        s->triggers = p;
+        s->cap_triggers = cap;
+    }
+    tr.armed = 1;
+    lua_pushvalue(L, 2);
+    tr.pred_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    if (lua_isfunction(L, 3)) {
+        lua_pushvalue(L, 3);
+        tr.action_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    }
+    s->triggers[s->n_triggers++] = tr;
+    lua_pushinteger(L, (lua_Integer)s->n_triggers);
+    return 1;
+}
+
+/* sim:control_logic(surface, fn(t, u_cmd, state) -> u_eff) */
+static int m_control_logic(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    size_t len;
+    const char *surface = luaL_checklstring(L, 2, &len);
+    luaL_checktype(L, 3, LUA_TFUNCTION);
+    if (len >= F16D_NAME_MAX)
+        return luaL_error(L, "control_logic: surface name too long");
+    if (l_sim_healthy_run(L))
+        return 0;
+    if (s->n_logics == s->cap_logics) {
+        size_t cap = s->cap_logics ? 2 * s->cap_logics : 4;
+        l_logic **p = (l_logic **)realloc(s->logics, cap * sizeof *p);
+        if (!p)
+            return luaL_error(L, "control_logic: not enough memory");
+        s->logics = p;
+        s->cap_logics = cap;
+    }
+    l_logic *lg = (l_logic *)calloc(1, sizeof *lg);
+    if (!lg)
+        return luaL_error(L, "control_logic: not enough memory");
+    lg->owner = s;
+    memcpy(lg->surface, surface, len + 1);
+    lua_pushvalue(L, 3);
+    lg->fn_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    f16d_status st = f16d_damage_add_control_logic(s->damage, surface, logic_fn, lg);
+    if (st != F16D_OK) {
+        luaL_unref(L, LUA_REGISTRYINDEX, lg->fn_ref);
+        free(lg);
+        return l_sim_raise(L, s, st, "control_logic");
+    }
+    s->logics[s->n_logics++] = lg;
+    return 0;
+}
+
+/* ---------------------------------------------------------- per step */
+static void fire(lua_State *L, int sim_idx, l_sim *s, size_t i, double t)
+{
+    l_trigger *tr = &s->triggers[i];
+    tr->fired_count++;
+    if (tr->action_ref != LUA_NOREF) {
+        lua_rawgeti(L, LUA_REGISTRYINDEX, tr->action_ref);
+        l_stateview_push(L, sim_idx);
+        lua_call(L, 1, 0);
+    } else {
+        f16d_event ev = tr->event;
+        ev.trigger_time_s = t;
+        l_sim_raise(L, s, f16d_damage_inject(s->damage, &ev), "when");
+    }
+}
+
+static void eval_triggers(lua_State *L, int sim_idx, l_sim *s)
+{
+    double t = l_sim_time(s);
+    for (size_t i = 0; i < s->n_triggers; i++) { /* re-read: a callback may add triggers */
+        if (!s->triggers[i].armed)
+            continue;
+        lua_rawgeti(L, LUA_REGISTRYINDEX, s->triggers[i].pred_ref);
+        l_stateview_push(L, sim_idx);
+        lua_call(L, 1, 1);
+        if (!lua_isboolean(L, -1))
+            luaL_error(L, "when: predicate must return a boolean, got %s", luaL_typename(L, -1));
+        int now = lua_toboolean(L, -1);
+        lua_pop(L, 1);
+        l_trigger *tr = &s->triggers[i];
+        if (!now) {
+            tr->was_true = 0;
+            continue;
+        }
+        int first = !tr->was_true;
+        if (first) {
+            tr->was_true = 1;
+            tr->true_since_s = t;
+            tr->fired_count = 0;
+        }
+        if (t < tr->true_since_s + tr->delay_s - 1e-9)
+            continue;
+        if (tr->continuous || tr->fired_count == 0) {
+            if (!tr->persistent && !tr->continuous)
+                tr->armed = 0;
+            fire(L, sim_idx, s, i, t);
+        }
+    }
+}
+
+static double cmd_field(lua_State *L, int t, const char *k, double v)
+{
+    int ty = lua_getfield(L, t, k);
+    if (ty != LUA_TNIL) {
+        if (ty != LUA_TNUMBER)
+            luaL_error(L, "on_step: command '%s' must be a number, got %s", k,
+                       luaL_typename(L, -1));
+        v = lua_tonumber(L, -1);
+    }
+    lua_pop(L, 1);
+    return v;
+}
+
+void l_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s)
+{
+    if (s->n_triggers)
+        eval_triggers(L, sim_idx, s);
+    if (s->on_step_ref == LUA_NOREF)
+        return;
+    lua_rawgeti(L, LUA_REGISTRYINDEX, s->on_step_ref);
+    l_stateview_push(L, sim_idx);
+    lua_call(L, 1, 1);
+    if (lua_isnil(L, -1)) {
+        lua_pop(L, 1);
+        return;
+    }
+    if (!lua_istable(L, -1))
+        luaL_error(L, "on_step must return a table of commands or nil, got %s",
+                   luaL_typename(L, -1));
+    if (!s->sim) {
+        lua_pop(L, 1);
+        return;
+    }
+    l_sim_refresh_state(s);
+    f16d_controls c = s->cmd;
+    int t = lua_gettop(L);
+    c.throttle = cmd_field(L, t, "throttle", c.throttle);
+    double e = cmd_field(L, t, "elevator_rad", NAN);
+    if (!isnan(e))
+        c.stab_left_rad = c.stab_right_rad = e;
+    c.stab_left_rad = cmd_field(L, t, "stab_left_rad", c.stab_left_rad);
+    c.stab_right_rad = cmd_field(L, t, "stab_right_rad", c.stab_right_rad);
+    c.aileron_rad = cmd_field(L, t, "aileron_rad", c.aileron_rad);
+    c.rudder_rad = cmd_field(L, t, "rudder_rad", c.rudder_rad);
+    lua_pop(L, 1);
+    l_sim_raise(L, s, f16d_sim_set_controls(s->sim, &c), "on_step");
+    s->cmd = c;
+}
+
+void l_callbacks_release(lua_State *L, l_sim *s)
+{
+    luaL_unref(L, LUA_REGISTRYINDEX, s->on_step_ref);
+    luaL_unref(L, LUA_REGISTRYINDEX, s->on_event_ref);
+    s->on_step_ref = s->on_event_ref = LUA_NOREF;
+    for (size_t i = 0; i < s->n_triggers; i++) {
+        luaL_unref(L, LUA_REGISTRYINDEX, s->triggers[i].pred_ref);
+        luaL_unref(L, LUA_REGISTRYINDEX, s->triggers[i].action_ref);
+    }
+    free(s->triggers);
+    s->triggers = NULL;
+    s->n_triggers = s->cap_triggers = 0;
+    for (size_t i = 0; i < s->n_logics; i++) {
+        luaL_unref(L, LUA_REGISTRYINDEX, s->logics[i]->fn_ref);
+        free(s->logics[i]);
+    }
+    free(s->logics);
+    s->logics = NULL;
+    s->n_logics = s->cap_logics = 0;
+}
+
+void l_callbacks_methods(lua_State *L)
+{
+    static const luaL_Reg m[] = {{"on_step", m_on_step},
+                                 {"on_event", m_on_event},
+                                 {"when", m_when},
+                                 {"control_logic", m_control_logic},
+                                 {NULL, NULL}};
+    luaL_setfuncs(L, m, 0);
+}

@@ -1,0 +1,469 @@
+/*
+ * l_engine.c — the f16d_lua API (f16d_lua.h): engine lifecycle, --set
+ * parameters and overrides, protected loading of scenario files with a
+ * traceback, running a scenario through f16damage.scenario (the pure-Lua
+ * runner that evaluates the expect list), results, the REPL helper, the
+ * SIGINT interrupt and host use of a damage handle alone.
+ *
+ * Every top-level call resets the instruction budget and reports budget,
+ * memory and interrupt failures from the engine's flags, so the message is
+ * right even when the script's own pcall tried to catch the error.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "l_engine.h"
+
+/* ---------------------------------------------------------- errors */
+static void set_err(f16d_lua *e, const char *msg)
+{
+    free(e->errmsg);
+    e->errmsg = NULL;
+    if (msg) {
+        size_t n = strlen(msg);
+        e->errmsg = (char *)malloc(n + 1);
+        if (e->errmsg)
+            memcpy(e->errmsg, msg, n + 1);
+    }
+}
+
+/* After a failed lua_pcall: the message on top, rewritten from the flags. */
+static f16d_status fail_from_stack(f16d_lua *e, int rc)
+{
+    const char *m = lua_tostring(e->L, -1);
+    char buf[512];
+    const char *why = NULL;
+    if (e->interrupted)
+        why = "interrupted";
+    else if (e->budget_exceeded)
+        why = "instruction budget exceeded";
+    else if (e->mem_exceeded || rc == LUA_ERRMEM)
+        why = "memory limit exceeded";
+    if (why) {
+        snprintf(buf, sizeof buf, "%s (memory limit %zu bytes, instruction limit %llu)%s%s", why,
+                 e->cfg.memory_limit_bytes, (unsigned long long)e->cfg.instruction_limit,
+                 m ? "\n" : "", m ? m : "");
+        set_err(e, buf);
+    } else {
+        set_err(e, m ? m : "(error object is not a string)");
+    }
+    lua_pop(e->L, 1);
+    return F16D_E_CALLBACK;
+}
+
+/* Runs the function + nargs on top under pcall with a traceback. */
+static f16d_status pcall_top(f16d_lua *e, int nargs, int nres)
+{
+    lua_State *L = e->L;
+    int base = lua_gettop(L) - nargs;
+    lua_pushcfunction(L, l_pcall_msgh);
+    lua_insert(L, base);
+    l_budget_reset(e);
+    int rc = lua_pcall(L, nargs, nres, base);
+    lua_remove(L, base);
+    f16d_status st = rc == LUA_OK ? F16D_OK : fail_from_stack(e, rc);
+    l_budget_reset(e);
+    if (st == F16D_OK)
+        set_err(e, NULL);
+    return st;
+}
+
+/* ---------------------------------------------------------- lifecycle */
+void f16d_lua_config_default(f16d_lua_config *cfg)
+{
+    if (!cfg)
+        return;
+    memset(cfg, 0, sizeof *cfg);
+    cfg->memory_limit_bytes = (size_t)256 << 20;
+    cfg->instruction_limit = 20000000000ull;
+    cfg->seed = 1;
+    cfg->sandbox = 1;
+}
+
+f16d_status f16d_lua_new(f16d_lua **out, const f16d_lua_config *cfg)
+{
+    f16d_lua *e;
+    if (!out)
+        return F16D_E_INVALID_ARG;
+    e = (f16d_lua *)calloc(1, sizeof *e);
+    if (!e)
+        return F16D_E_NOMEM;
+    if (cfg)
+        e->cfg = *cfg;
+    else
+        f16d_lua_config_default(&e->cfg);
+    e->scenario_ref = LUA_NOREF;
+    e->host_ref = LUA_NOREF;
+    if (!l_sandbox_open(e)) {
+        free(e);
+        return F16D_E_NOMEM;
+    }
+    l_budget_reset(e);
+    *out = e;
+    return F16D_OK;
+}
+
+static void clear_results(f16d_lua *e)
+{
+    for (size_t i = 0; i < e->n_results; i++) {
+        free(e->results[i].name);
+        free(e->results[i].message);
+    }
+    free(e->results);
+    e->results = NULL;
+    e->n_results = 0;
+}
+
+void f16d_lua_free(f16d_lua *e)
+{
+    if (!e)
+        return;
+    if (e->L) {
+        lua_sethook(e->L, NULL, 0, 0);
+        e->cfg.memory_limit_bytes = 0; /* closing must never fail */
+        lua_close(e->L);
+    }
+    clear_results(e);
+    free(e->errmsg);
+    free(e);
+}
+
+const char *f16d_lua_errmsg(const f16d_lua *e)
+{
+    if (!e)
+        return "no engine";
+    if (e->host && e->host->cb_err_set)
+        return e->host->cb_err;
+    return e->errmsg ? e->errmsg : "";
+}
+
+struct lua_State *f16d_lua_state(f16d_lua *e)
+{
+    return e ? e->L : NULL;
+}
+
+/* ---------------------------------------------------------- parameters */
+/* Registry writes can fail only on memory: run them protected. */
+static int set_reg(lua_State *L)
+{
+    lua_settop(L, 3); /* key, subkey or nil, value */
+    if (lua_isnil(L, 2)) {
+        lua_pushvalue(L, 3);
+        lua_setfield(L, LUA_REGISTRYINDEX, lua_tostring(L, 1));
+    } else {
+        luaL_getsubtable(L, LUA_REGISTRYINDEX, lua_tostring(L, 1));
+        lua_pushvalue(L, 2);
+        lua_pushvalue(L, 3);
+        lua_rawset(L, -3);
+    }
+    return 0;
+}
+
+static f16d_status reg_set_str(f16d_lua *e, const char *key, const char *sub, const char *val,
+                               int convert)
+{
+    lua_State *L = e->L;
+    lua_pushcfunction(L, set_reg);
+    lua_pushstring(L, key);
+    if (sub)
+        lua_pushstring(L, sub);
+    else
+        lua_pushnil(L);
+    if (!val)
+        lua_pushnil(L);
+    else if (convert && strcmp(val, "true") == 0)
+        lua_pushboolean(L, 1);
+    else if (convert && strcmp(val, "false") == 0)
+        lua_pushboolean(L, 0);
+    else if (!(convert && lua_stringtonumber(L, val) != 0))
+        lua_pushstring(L, val);
+    return pcall_top(e, 3, 0);
+}
+
+f16d_status f16d_lua_set_param(f16d_lua *e, const char *name, const char *value)
+{
+    if (!e || !name || !*name || !value)
+        return F16D_E_INVALID_ARG;
+    return reg_set_str(e, L_REG_PARAMS, name, value, 1);
+}
+
+f16d_status f16d_lua_set_seed(f16d_lua *e, uint64_t seed)
+{
+    if (!e)
+        return F16D_E_INVALID_ARG;
+    lua_State *L = e->L;
+    e->cfg.seed = seed;
+    lua_pushinteger(L, (lua_Integer)seed);
+    lua_setfield(L, LUA_REGISTRYINDEX, L_REG_SEED);
+    lua_getglobal(L, "math");
+    lua_getfield(L, -1, "randomseed");
+    lua_remove(L, -2);
+    lua_pushinteger(L, (lua_Integer)seed);
+    return pcall_top(e, 1, 0);
+}
+
+f16d_status f16d_lua_set_dt(f16d_lua *e, double dt_s)
+{
+    if (!e || !(dt_s >= 0.0))
+        return F16D_E_INVALID_ARG;
+    lua_pushnumber(e->L, dt_s);
+    lua_setfield(e->L, LUA_REGISTRYINDEX, L_REG_DT);
+    return F16D_OK;
+}
+
+f16d_status f16d_lua_set_until(f16d_lua *e, double until_s)
+{
+    if (!e || !(until_s >= 0.0))
+        return F16D_E_INVALID_ARG;
+    if (until_s > 0.0)
+        lua_pushnumber(e->L, until_s);
+    else
+        lua_pushnil(e->L);
+    lua_setfield(e->L, LUA_REGISTRYINDEX, "f16damage.ctx.until_s");
+    return F16D_OK;
+}
+
+f16d_status f16d_lua_set_outputs(f16d_lua *e, const char *csv_path, const char *json_path)
+{
+    if (!e)
+        return F16D_E_INVALID_ARG;
+    f16d_status st = reg_set_str(e, "f16damage.ctx.csv", NULL, csv_path, 0);
+    if (st == F16D_OK)
+        st = reg_set_str(e, "f16damage.ctx.json", NULL, json_path, 0);
+    return st;
+}
+
+/* ---------------------------------------------------------- loading */
+static f16d_status after_load(f16d_lua *e, int rc)
+{
+    lua_State *L = e->L;
+    if (rc != LUA_OK) {
+        f16d_status st = rc == LUA_ERRSYNTAX ? F16D_E_PARSE
+                         : rc == LUA_ERRFILE ? F16D_E_IO : F16D_E_CALLBACK;
+        if (st == F16D_E_CALLBACK)
+            return fail_from_stack(e, rc);
+        set_err(e, lua_tostring(L, -1));
+        lua_pop(L, 1);
+        return st;
+    }
+    luaL_unref(L, LUA_REGISTRYINDEX, e->scenario_ref);
+    e->scenario_ref = LUA_NOREF;
+    e->scenario_name[0] = 0;
+    clear_results(e);
+    f16d_status st = pcall_top(e, 0, 1);
+    if (st != F16D_OK)
+        return st;
+    if (lua_istable(L, -1)) {
+        if (lua_getfield(L, -1, "name") == LUA_TSTRING)
+            snprintf(e->scenario_name, sizeof e->scenario_name, "%s", lua_tostring(L, -1));
+        lua_pop(L, 1);
+        e->scenario_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    } else {
+        lua_pop(L, 1);
+    }
+    return F16D_OK;
+}
+
+/* The scenario's directory goes first on package.path, so a scenario can
+ * require its neighbours. */
+static void set_script_dir(f16d_lua *e, const char *path)
+{
+    lua_State *L = e->L;
+    const char *slash = strrchr(path, '/');
+    if (lua_getglobal(L, "package") != LUA_TTABLE || !slash) {
+        lua_pop(L, 1);
+        return;
+    }
+    lua_pushfstring(L, "%s/?.lua;./?.lua;./?/init.lua",
+                    lua_pushlstring(L, path, (size_t)(slash - path)));
+    lua_setfield(L, -3, "path");
+    lua_pop(L, 2);
+}
+
+f16d_status f16d_lua_load_file(f16d_lua *e, const char *path)
+{
+    if (!e || !path)
+        return F16D_E_INVALID_ARG;
+    set_script_dir(e, path);
+    return after_load(e, luaL_loadfilex(e->L, path, "t"));
+}
+
+f16d_status f16d_lua_load_string(f16d_lua *e, const char *code, const char *chunkname)
+{
+    if (!e || !code)
+        return F16D_E_INVALID_ARG;
+    return after_load(e, luaL_loadbufferx(e->L, code, strlen(code), chunkname ? chunkname : "=string",
+                                          "t"));
+}
+
+int f16d_lua_is_scenario(const f16d_lua *e)
+{
+    return e && e->scenario_ref != LUA_NOREF;
+}
+
+const char *f16d_lua_scenario_name(const f16d_lua *e)
+{
+    return e ? e->scenario_name : "";
+}
+
+/* ---------------------------------------------------------- scenarios */
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s ? s : "");
+    char *p = (char *)malloc(n + 1);
+    if (p)
+        memcpy(p, s ? s : "", n + 1);
+    return p;
+}
+
+static int run_scenario_lua(lua_State *L)
+{
+    /* 1: scenario table, 2: evaluate */
+    lua_getglobal(L, "require");
+    lua_pushliteral(L, "f16damage.scenario");
+    lua_call(L, 1, 1);
+    lua_getfield(L, -1, "run");
+    lua_pushvalue(L, 1);
+    lua_createtable(L, 0, 1);
+    lua_pushvalue(L, 2);
+    lua_setfield(L, -2, "evaluate");
+    lua_call(L, 2, 1);
+    return 1;
+}
+
+f16d_status f16d_lua_run_scenario(f16d_lua *e, int evaluate)
+{
+    if (!e)
+        return F16D_E_INVALID_ARG;
+    if (e->scenario_ref == LUA_NOREF) {
+        set_err(e, "no scenario loaded (the file must return a table)");
+        return F16D_E_STATE;
+    }
+    lua_State *L = e->L;
+    clear_results(e);
+    lua_pushcfunction(L, run_scenario_lua);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, e->scenario_ref);
+    lua_pushboolean(L, evaluate);
+    f16d_status st = pcall_top(e, 2, 1);
+    if (st != F16D_OK)
+        return st;
+    size_t n = lua_istable(L, -1) ? (size_t)lua_rawlen(L, -1) : 0;
+    e->results = n ? (l_result *)calloc(n, sizeof *e->results) : NULL;
+    if (n && !e->results) {
+        lua_pop(L, 1);
+        return F16D_E_NOMEM;
+    }
+    for (size_t i = 0; i < n; i++) {
+        lua_rawgeti(L, -1, (lua_Integer)i + 1);
+        lua_getfield(L, -1, "name");
+        lua_getfield(L, -2, "passed");
+        lua_getfield(L, -3, "message");
+        e->results[i].name = dup_str(lua_tostring(L, -3));
+        e->results[i].passed = lua_toboolean(L, -2);
+        e->results[i].message = dup_str(lua_tostring(L, -1));
+        lua_pop(L, 4);
+        e->n_results = i + 1;
+    }
+    lua_pop(L, 1);
+    return F16D_OK;
+}
+
+size_t f16d_lua_result_count(const f16d_lua *e)
+{
+    return e ? e->n_results : 0;
+}
+
+f16d_status f16d_lua_result_get(const f16d_lua *e, size_t i, f16d_lua_result *out)
+{
+    if (!e || !out || i >= e->n_results)
+        return F16D_E_INVALID_ARG;
+    out->name = e->results[i].name ? e->results[i].name : "";
+    out->passed = e->results[i].passed;
+    out->message = e->results[i].message ? e->results[i].message : "";
+    return F16D_OK;
+}
+
+size_t f16d_lua_failed_count(const f16d_lua *e)
+{
+    size_t n = 0;
+    for (size_t i = 0; e && i < e->n_results; i++)
+        n += !e->results[i].passed;
+    return n;
+}
+
+/* ---------------------------------------------------------- REPL */
+static int join_results(lua_State *L)
+{
+    int n = lua_gettop(L);
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    for (int i = 1; i <= n; i++) {
+        if (i > 1)
+            luaL_addchar(&b, '\t');
+        luaL_tolstring(L, i, NULL);
+        luaL_addvalue(&b);
+    }
+    luaL_pushresult(&b);
+    return 1;
+}
+
+f16d_status f16d_lua_repl_eval(f16d_lua *e, const char *input, char **text_out, int *incomplete)
+{
+    if (!e || !input)
+        return F16D_E_INVALID_ARG;
+    lua_State *L = e->L;
+    int top = lua_gettop(L);
+    if (incomplete)
+        *incomplete = 0;
+    lua_pushfstring(L, "return %s;", input);
+    int rc = luaL_loadbufferx(L, lua_tostring(L, -1), lua_rawlen(L, -1), "=stdin", "t");
+    lua_remove(L, -2);
+    if (rc != LUA_OK) {
+        lua_pop(L, 1);
+        rc = luaL_loadbufferx(L, input, strlen(input), "=stdin", "t");
+    }
+    if (rc != LUA_OK) {
+        size_t len;
+        const char *m = lua_tolstring(L, -1, &len);
+        if (incomplete && rc == LUA_ERRSYNTAX && m && len >= 5 && strcmp(m + len - 5, "<eof>") == 0)
+            *incomplete = 1;
+        set_err(e, m);
+        lua_settop(L, top);
+        return rc == LUA_ERRSYNTAX ? F16D_E_PARSE : F16D_E_NOMEM;
+    }
+    lua_pushcfunction(L, join_results);
+    lua_insert(L, -2);
+    int base = lua_gettop(L);
+    /* join_results(fn()) as one protected call: a wrapper chunk */
+    lua_pushcfunction(L, l_pcall_msgh);
+    lua_insert(L, base - 1);
+    l_budget_reset(e);
+    rc = lua_pcall(L, 0, LUA_MULTRET, base - 1);
+    f16d_status st = F16D_OK;
+    if (rc != LUA_OK) {
+        st = fail_from_stack(e, rc);
+    } else {
+        int nres = lua_gettop(L) - base; /* stack: msgh, join, results... */
+        if (lua_pcall(L, nres, 1, base - 1) != LUA_OK) {
+            st = fail_from_stack(e, LUA_ERRRUN);
+        } else if (text_out) {
+            size_t len;
+            const char *s = lua_tolstring(L, -1, &len);
+            *text_out = nres ? (char *)malloc(len + 1) : NULL;
+            if (*text_out)
+                memcpy(*text_out, s, len + 1);
+        }
+    }
+    l_budget_reset(e);
+    lua_settop(L, top);
+    return st;
+}
+
+void f16d_lua_interrupt(f16d_lua *e)
+{
+    if (!e)
+        return;
+    e->interrupted = 1;
+    l_budget_arm_hard(e);
+}

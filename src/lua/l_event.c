@@ -1,0 +1,505 @@
+/*
+ * l_event.c — damage events in Lua: the constructors
+ * f16damage.section_loss{} / control_failure{} / engine_failure{} /
+ * structural_change{} (plain tables with a `type` field, checked when
+ * built), their conversion to f16d_event, and the profile methods of a sim
+ * or host damage object: schedule, inject, preset, random_profile,
+ * load_profile, save_profile, clear_profile, profile, events_fired.
+ *
+ * In the healthy comparison run of a suite (registry flag) every method
+ * that adds damage is a no-op, so the same setup gives the healthy baseline.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "l_internal.h"
+
+static const char *const type_names[] = {"section_loss", "control_failure", "engine_failure",
+                                         "structural_change", NULL};
+static const char *const mode_names[] = {"healthy", "jam", "efficiency_loss", "lost",
+                                         "free_floating", NULL};
+
+const char *l_failure_mode_name(f16d_failure_mode m)
+{
+    return (unsigned)m < 5u ? mode_names[m] : "?";
+}
+
+/* ---------------------------------------------------------- field readers */
+static double opt_num_field(lua_State *L, int t, const char *k, double dflt)
+{
+    double v = dflt;
+    int ty = lua_getfield(L, t, k);
+    if (ty != LUA_TNIL) {
+        if (!lua_isnumber(L, -1))
+            luaL_error(L, "event field '%s': number expected, got %s", k, luaL_typename(L, -1));
+        v = lua_tonumber(L, -1);
+        if (!isfinite(v))
+            luaL_error(L, "event field '%s': finite number expected", k);
+    }
+    lua_pop(L, 1);
+    return v;
+}
+
+static void opt_str_field(lua_State *L, int t, const char *k, char *buf, size_t n, int required)
+{
+    int ty = lua_getfield(L, t, k);
+    if (ty == LUA_TNIL) {
+        if (required)
+            luaL_error(L, "event field '%s' is required", k);
+    } else {
+        size_t len;
+        const char *s;
+        if (ty != LUA_TSTRING)
+            luaL_error(L, "event field '%s': string expected, got %s", k, luaL_typename(L, -1));
+        s = lua_tolstring(L, -1, &len);
+        if (len >= n)
+            luaL_error(L, "event field '%s': longer than %d characters", k, (int)n - 1);
+        memcpy(buf, s, len + 1);
+    }
+    lua_pop(L, 1);
+}
+
+static void opt_vec_field(lua_State *L, int t, const char *k, double *v, int n)
+{
+    int ty = lua_getfield(L, t, k);
+    if (ty != LUA_TNIL) {
+        if (ty != LUA_TTABLE)
+            luaL_error(L, "event field '%s': table of %d numbers expected", k, n);
+        for (int i = 0; i < n; i++) {
+            lua_rawgeti(L, -1, i + 1);
+            if (!lua_isnumber(L, -1))
+                luaL_error(L, "event field '%s'[%d]: number expected", k, i + 1);
+            v[i] = lua_tonumber(L, -1);
+            lua_pop(L, 1);
+        }
+    }
+    lua_pop(L, 1);
+}
+
+/* ---------------------------------------------------------- table -> event */
+void l_event_check(lua_State *L, int idx, f16d_event *ev)
+{
+    char type[32] = "";
+    int t = lua_absindex(L, idx);
+    if (!lua_istable(L, t))
+        luaL_error(L, "event expected (a table from f16damage.section_loss{} etc.), got %s",
+                   luaL_typename(L, t));
+    memset(ev, 0, sizeof *ev);
+    opt_str_field(L, t, "type", type, sizeof type, 1);
+    int ti = -1;
+    for (int i = 0; type_names[i]; i++)
+        if (strcmp(type, type_names[i]) == 0)
+            ti = i;
+    if (ti < 0)
+        luaL_error(L, "unknown event type '%s'", type);
+    ev->type = (f16d_event_type)ti;
+    ev->trigger_time_s = opt_num_field(L, t, "t", 0.0);
+    if (ev->trigger_time_s < 0.0)
+        luaL_error(L, "event field 't': must be >= 0");
+    opt_str_field(L, t, "label", ev->label, sizeof ev->label, 0);
+    switch (ev->type) {
+    case F16D_EVENT_SECTION_LOSS:
+        opt_str_field(L, t, "section", ev->section_loss.section, F16D_NAME_MAX, 1);
+        ev->section_loss.loss_fraction = opt_num_field(L, t, "fraction", 1.0);
+        break;
+    case F16D_EVENT_CONTROL_FAILURE: {
+        char mode[32] = "";
+        opt_str_field(L, t, "surface", ev->control_failure.surface, F16D_NAME_MAX, 1);
+        opt_str_field(L, t, "mode", mode, sizeof mode, 1);
+        int mi = -1;
+        for (int i = 0; mode_names[i]; i++)
+            if (strcmp(mode, mode_names[i]) == 0)
+                mi = i;
+        if (mi < 0)
+            luaL_error(L, "unknown failure mode '%s' (healthy, jam, efficiency_loss, lost, "
+                          "free_floating)", mode);
+        ev->control_failure.mode = (f16d_failure_mode)mi;
+        ev->control_failure.jam_position_rad = opt_num_field(L, t, "position_rad", 0.0);
+        ev->control_failure.efficiency = opt_num_field(L, t, "efficiency", 1.0);
+        break;
+    }
+    case F16D_EVENT_ENGINE_FAILURE: {
+        ev->engine_failure.thrust_factor = opt_num_field(L, t, "thrust_factor", 0.0);
+        lua_getfield(L, t, "hard");
+        ev->engine_failure.hard_failure = lua_toboolean(L, -1);
+        lua_pop(L, 1);
+        break;
+    }
+    case F16D_EVENT_STRUCTURAL_CHANGE:
+        ev->structural_change.mass_delta_kg = opt_num_field(L, t, "mass_delta_kg", 0.0);
+        opt_vec_field(L, t, "cg_shift_m", ev->structural_change.cg_shift_m, 3);
+        opt_vec_field(L, t, "inertia_delta_kgm2", ev->structural_change.inertia_delta_kgm2, 6);
+        break;
+    }
+}
+
+/* ---------------------------------------------------------- event -> table */
+static void set_num(lua_State *L, const char *k, double v)
+{
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, k);
+}
+
+static void set_vec(lua_State *L, const char *k, const double *v, int n)
+{
+    lua_createtable(L, n, 0);
+    for (int i = 0; i < n; i++) {
+        lua_pushnumber(L, v[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, k);
+}
+
+void l_event_push(lua_State *L, const f16d_event *ev)
+{
+    lua_createtable(L, 0, 8);
+    lua_pushstring(L, (unsigned)ev->type < 4u ? type_names[ev->type] : "?");
+    lua_setfield(L, -2, "type");
+    set_num(L, "t", ev->trigger_time_s);
+    lua_pushstring(L, ev->label);
+    lua_setfield(L, -2, "label");
+    switch (ev->type) {
+    case F16D_EVENT_SECTION_LOSS:
+        lua_pushstring(L, ev->section_loss.section);
+        lua_setfield(L, -2, "section");
+        set_num(L, "fraction", ev->section_loss.loss_fraction);
+        break;
+    case F16D_EVENT_CONTROL_FAILURE:
+        lua_pushstring(L, ev->control_failure.surface);
+        lua_setfield(L, -2, "surface");
+        lua_pushstring(L, l_failure_mode_name(ev->control_failure.mode));
+        lua_setfield(L, -2, "mode");
+        set_num(L, "position_rad", ev->control_failure.jam_position_rad);
+        set_num(L, "efficiency", ev->control_failure.efficiency);
+        break;
+    case F16D_EVENT_ENGINE_FAILURE:
+        set_num(L, "thrust_factor", ev->engine_failure.thrust_factor);
+        lua_pushboolean(L, ev->engine_failure.hard_failure);
+        lua_setfield(L, -2, "hard");
+        break;
+    case F16D_EVENT_STRUCTURAL_CHANGE:
+        set_num(L, "mass_delta_kg", ev->structural_change.mass_delta_kg);
+        set_vec(L, "cg_shift_m", ev->structural_change.cg_shift_m, 3);
+        set_vec(L, "inertia_delta_kgm2", ev->structural_change.inertia_delta_kgm2, 6);
+        break;
+    }
+}
+
+/* ---------------------------------------------------------- constructors */
+/* f16damage.<type>{...}: validates the fields now (names are checked
+ * against the aircraft when the event is scheduled) and returns a fresh
+ * normalised table, so a typo fails at the line that wrote it. */
+static int make_event(lua_State *L, int type)
+{
+    f16d_event ev;
+    luaL_checktype(L, 1, LUA_TTABLE);
+    lua_settop(L, 1);
+    lua_pushstring(L, type_names[type]);
+    lua_setfield(L, 1, "type");
+    l_event_check(L, 1, &ev);
+    l_event_push(L, &ev);
+    return 1;
+}
+static int l_section_loss(lua_State *L) { return make_event(L, F16D_EVENT_SECTION_LOSS); }
+static int l_control_failure(lua_State *L) { return make_event(L, F16D_EVENT_CONTROL_FAILURE); }
+static int l_engine_failure(lua_State *L) { return make_event(L, F16D_EVENT_ENGINE_FAILURE); }
+static int l_structural_change(lua_State *L) { return make_event(L, F16D_EVENT_STRUCTURAL_CHANGE); }
+
+static int l_presets(lua_State *L)
+{
+    size_t n = f16d_preset_count();
+    lua_createtable(L, (int)n, 0);
+    for (size_t i = 0; i < n; i++) {
+        lua_pushstring(L, f16d_preset_name(i));
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 1;
+}
+
+void l_event_register(lua_State *L, int module_idx)
+{
+    static const luaL_Reg fns[] = {{"section_loss", l_section_loss},
+                                   {"control_failure", l_control_failure},
+                                   {"engine_failure", l_engine_failure},
+                                   {"structural_change", l_structural_change},
+                                   {"presets", l_presets},
+                                   {NULL, NULL}};
+    lua_pushvalue(L, module_idx);
+    luaL_setfuncs(L, fns, 0);
+    lua_pop(L, 1);
+}
+
+/* ---------------------------------------------------------- profile methods */
+/* sim:schedule(t, event) or sim:schedule(event) (time from event.t). */
+static int m_schedule(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    f16d_event ev;
+    if (lua_isnumber(L, 2)) {
+        double t = lua_tonumber(L, 2);
+        l_event_check(L, 3, &ev);
+        if (!(t >= 0.0) || !isfinite(t))
+            return luaL_error(L, "schedule: time must be finite and >= 0");
+        ev.trigger_time_s = t;
+    } else {
+        l_event_check(L, 2, &ev);
+    }
+    if (l_sim_healthy_run(L))
+        return 0;
+    return l_sim_raise(L, s, f16d_damage_schedule(s->damage, &ev), "schedule");
+}
+
+/* sim:inject(event[, t]): one-shot; default time now, so it is due and
+ * fires in the next step's window like a scheduled event would. */
+static int m_inject(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    f16d_event ev;
+    l_event_check(L, 2, &ev);
+    ev.trigger_time_s = luaL_optnumber(L, 3, l_sim_time(s));
+    if (!(ev.trigger_time_s >= 0.0) || !isfinite(ev.trigger_time_s))
+        return luaL_error(L, "inject: time must be finite and >= 0");
+    if (l_sim_healthy_run(L))
+        return 0;
+    return l_sim_raise(L, s, f16d_damage_inject(s->damage, &ev), "inject");
+}
+
+/* sim:preset(name) or sim:preset(param_name, {params}) for the
+ * parameterised presets stab_efficiency_step, aileron_schedule, rudder_loss. */
+static int m_preset(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    const char *name = luaL_checkstring(L, 2);
+    f16d_status st;
+    if (strcmp(name, "stab_efficiency_step") == 0 || strcmp(name, "aileron_schedule") == 0 ||
+        strcmp(name, "rudder_loss") == 0) {
+        luaL_checktype(L, 3, LUA_TTABLE);
+        double t = opt_num_field(L, 3, "t", 1.0);
+        char surface[F16D_NAME_MAX] = "";
+        opt_str_field(L, 3, "surface", surface, sizeof surface, 0);
+        if (strcmp(name, "stab_efficiency_step") == 0) {
+            double mu = opt_num_field(L, 3, "mu", 0.5);
+            if (l_sim_healthy_run(L))
+                return 0;
+            st = f16d_damage_preset_stab_efficiency_step(s->damage, t, mu,
+                                                         surface[0] ? surface : "stab_left");
+        } else if (strcmp(name, "aileron_schedule") == 0) {
+            double levels[64];
+            size_t n = 0;
+            double dt_between = opt_num_field(L, 3, "dt_between_s", 2.0);
+            if (lua_getfield(L, 3, "levels") != LUA_TTABLE)
+                return luaL_error(L, "preset aileron_schedule: 'levels' table required");
+            n = (size_t)lua_rawlen(L, -1);
+            if (n == 0 || n > 64)
+                return luaL_error(L, "preset aileron_schedule: 1 to 64 levels required");
+            for (size_t i = 0; i < n; i++) {
+                lua_rawgeti(L, -1, (lua_Integer)i + 1);
+                if (!lua_isnumber(L, -1))
+                    return luaL_error(L, "preset aileron_schedule: levels[%d] not a number",
+                                      (int)i + 1);
+                levels[i] = lua_tonumber(L, -1);
+                lua_pop(L, 1);
+            }
+            if (l_sim_healthy_run(L))
+                return 0;
+            st = f16d_damage_preset_aileron_schedule(s->damage, t, dt_between, levels, n,
+                                                     surface[0] ? surface : "aileron_left");
+        } else {
+            if (l_sim_healthy_run(L))
+                return 0;
+            st = f16d_damage_preset_rudder_loss(s->damage, t);
+        }
+    } else {
+        if (l_sim_healthy_run(L))
+            return 0;
+        st = f16d_damage_load_preset(s->damage, name);
+    }
+    return l_sim_raise(L, s, st, "preset");
+}
+
+static void names_field(lua_State *L, int t, const char *k, const char **buf, size_t max,
+                        size_t *n_out)
+{
+    *n_out = 0;
+    if (lua_getfield(L, t, k) == LUA_TTABLE) {
+        size_t n = (size_t)lua_rawlen(L, -1);
+        if (n > max)
+            luaL_error(L, "random_profile: too many %s", k);
+        for (size_t i = 0; i < n; i++) {
+            lua_rawgeti(L, -1, (lua_Integer)i + 1);
+            buf[i] = lua_tostring(L, -1);
+            if (!buf[i])
+                luaL_error(L, "random_profile: %s[%d] not a string", k, (int)i + 1);
+            lua_pop(L, 1); /* the string stays alive in the table */
+        }
+        *n_out = n;
+    }
+    lua_pop(L, 1);
+}
+
+static unsigned mask_field(lua_State *L, int t, const char *k, const char *const *names)
+{
+    unsigned mask = 0;
+    if (lua_getfield(L, t, k) == LUA_TTABLE) {
+        for (lua_Integer i = 1; lua_rawgeti(L, -1, i) != LUA_TNIL; i++) {
+            const char *s = lua_tostring(L, -1);
+            int found = 0;
+            for (int j = 0; s && names[j]; j++)
+                if (strcmp(s, names[j]) == 0) {
+                    mask |= 1u << j;
+                    found = 1;
+                }
+            if (!found)
+                luaL_error(L, "random_profile: unknown %s entry '%s'", k, s ? s : "?");
+            lua_pop(L, 1);
+        }
+        lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    return mask;
+}
+
+/* sim:random_profile{seed=, t_min_s=, t_max_s=, severity_min=, severity_max=,
+ * events_min=, events_max=, types={...}, sections={...}, surfaces={...},
+ * modes={...}}; seed defaults to the scenario seed. Returns the profile. */
+static int m_random_profile(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    f16d_random_spec spec;
+    const char *sections[64], *surfaces[16];
+    lua_Integer seed;
+    f16d_random_spec_default(&spec);
+    if (lua_isnoneornil(L, 2))
+        lua_newtable(L);
+    lua_settop(L, 2);
+    luaL_checktype(L, 2, LUA_TTABLE);
+    lua_getfield(L, LUA_REGISTRYINDEX, L_REG_SEED);
+    seed = lua_isinteger(L, -1) ? lua_tointeger(L, -1) : 1;
+    lua_pop(L, 1);
+    if (lua_getfield(L, 2, "seed") != LUA_TNIL) {
+        if (!lua_isinteger(L, -1))
+            return luaL_error(L, "random_profile: seed must be an integer");
+        seed = lua_tointeger(L, -1);
+    }
+    lua_pop(L, 1);
+    spec.t_min_s = opt_num_field(L, 2, "t_min_s", spec.t_min_s);
+    spec.t_max_s = opt_num_field(L, 2, "t_max_s", spec.t_max_s);
+    spec.severity_min = opt_num_field(L, 2, "severity_min", spec.severity_min);
+    spec.severity_max = opt_num_field(L, 2, "severity_max", spec.severity_max);
+    double emin = opt_num_field(L, 2, "events_min", (double)spec.events_min);
+    double emax = opt_num_field(L, 2, "events_max", (double)spec.events_max);
+    if (emin < 0 || emax < emin || emax > 1000)
+        return luaL_error(L, "random_profile: need 0 <= events_min <= events_max <= 1000");
+    spec.events_min = (unsigned)emin;
+    spec.events_max = (unsigned)emax;
+    spec.type_mask = mask_field(L, 2, "types", type_names);
+    spec.mode_mask = mask_field(L, 2, "modes", mode_names);
+    names_field(L, 2, "sections", sections, 64, &spec.n_sections);
+    if (spec.n_sections)
+        spec.sections = sections;
+    names_field(L, 2, "surfaces", surfaces, 16, &spec.n_surfaces);
+    if (spec.n_surfaces)
+        spec.surfaces = surfaces;
+    if (l_sim_healthy_run(L))
+        return 0;
+    l_sim_raise(L, s, f16d_damage_random_profile(s->damage, &spec, (uint64_t)seed),
+                "random_profile");
+    lua_settop(L, 1);
+    lua_getfield(L, 1, "profile");
+    lua_pushvalue(L, 1);
+    lua_call(L, 1, 1);
+    return 1;
+}
+
+static int m_load_profile(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    const char *path = luaL_checkstring(L, 2);
+    if (l_sim_healthy_run(L))
+        return 0;
+    return l_sim_raise(L, s, f16d_damage_load_profile(s->damage, path), "load_profile");
+}
+
+/* Written by the library to path (it writes atomically itself? we do not
+ * rely on it: write to a temporary and rename). */
+static int m_save_profile(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    const char *path = luaL_checkstring(L, 2);
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    luaL_addstring(&b, path);
+    luaL_addstring(&b, ".tmp");
+    luaL_pushresult(&b);
+    const char *tmp = lua_tostring(L, -1);
+    f16d_status st = f16d_damage_save_profile(s->damage, tmp);
+    if (st != F16D_OK) {
+        remove(tmp);
+        return l_sim_raise(L, s, st, "save_profile");
+    }
+    if (rename(tmp, path) != 0) {
+        remove(tmp);
+        return luaL_error(L, "save_profile: cannot rename to '%s'", path);
+    }
+    return 0;
+}
+
+static int m_clear_profile(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    f16d_damage_clear_profile(s->damage);
+    return 0;
+}
+
+/* sim:profile() -> list of event tables (scheduled profile). */
+static int m_profile(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    size_t n = f16d_damage_profile_count(s->damage);
+    lua_createtable(L, (int)n, 0);
+    for (size_t i = 0; i < n; i++) {
+        f16d_event ev;
+        if (f16d_damage_profile_event(s->damage, i, &ev) != F16D_OK)
+            break;
+        l_event_push(L, &ev);
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 1;
+}
+
+/* sim:events_fired() -> list of {t=, event=, change=} from the damage log. */
+static int m_events_fired(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    size_t n = f16d_damage_log_count(s->damage);
+    lua_createtable(L, (int)n, 0);
+    for (size_t i = 0; i < n; i++) {
+        f16d_event_log_entry e;
+        if (f16d_damage_log_entry(s->damage, i, &e) != F16D_OK)
+            break;
+        lua_createtable(L, 0, 3);
+        set_num(L, "t", e.time_s);
+        l_event_push(L, &e.event);
+        lua_setfield(L, -2, "event");
+        lua_pushstring(L, e.change);
+        lua_setfield(L, -2, "change");
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 1;
+}
+
+void l_event_methods(lua_State *L)
+{
+    static const luaL_Reg m[] = {{"schedule", m_schedule},
+                                 {"inject", m_inject},
+                                 {"preset", m_preset},
+                                 {"random_profile", m_random_profile},
+                                 {"load_profile", m_load_profile},
+                                 {"save_profile", m_save_profile},
+                                 {"clear_profile", m_clear_profile},
+                                 {"profile", m_profile},
+                                 {"events_fired", m_events_fired},
+                                 {NULL, NULL}};
+    luaL_setfuncs(L, m, 0);
+}

@@ -1,0 +1,87 @@
+/*
+ * l_host.c — host use of the Lua engine: a program with its own flight
+ * model binds its f16d_damage handle as a script global (the same userdata
+ * type as a sim, without a plant) and calls f16d_lua_host_update at each
+ * step boundary; the state that predicates, on_step and control logic read
+ * comes from the host's callback. Triggers run, then the damage manager
+ * updates the window; the host then maps its controls with
+ * f16d_damage_map_controls, which calls the Lua control logic protected.
+ */
+#include <string.h>
+
+#include "l_engine.h"
+
+/* Protected part of the binding: 1 engine, 2 name, 3 damage, 4 user. */
+static int bind_lua(lua_State *L)
+{
+    struct f16d_lua *e = (struct f16d_lua *)lua_touserdata(L, 1);
+    l_sim_push_host(L, (f16d_damage *)lua_touserdata(L, 3), NULL, lua_touserdata(L, 4));
+    lua_pushvalue(L, -1);
+    lua_setglobal(L, lua_tostring(L, 2));
+    e->host = (l_sim *)lua_touserdata(L, -1);
+    e->host_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    return 0;
+}
+
+f16d_status f16d_lua_bind_damage(f16d_lua *e, const char *name, f16d_damage *damage,
+                                 f16d_lua_host_state_fn state_fn, void *user)
+{
+    if (!e || !name || !*name || !damage || !state_fn)
+        return F16D_E_INVALID_ARG;
+    if (e->host)
+        return F16D_E_STATE; /* one bound handle per engine */
+    lua_State *L = e->L;
+    lua_pushcfunction(L, bind_lua);
+    lua_pushlightuserdata(L, e);
+    lua_pushstring(L, name);
+    lua_pushlightuserdata(L, damage);
+    lua_pushlightuserdata(L, user);
+    if (lua_pcall(L, 4, 0, 0) != LUA_OK) {
+        lua_pop(L, 1);
+        return F16D_E_NOMEM;
+    }
+    e->host->host_fn = state_fn; /* a function pointer: not through Lua */
+    return F16D_OK;
+}
+
+static int host_triggers(lua_State *L)
+{
+    struct f16d_lua *e = (struct f16d_lua *)lua_touserdata(L, 1);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, e->host_ref);
+    l_callbacks_before_step(L, lua_gettop(L), e->host);
+    return 0;
+}
+
+f16d_status f16d_lua_host_update(f16d_lua *e, double t_prev_s, double t_curr_s, int *n_fired)
+{
+    if (!e || !e->host || !(t_curr_s >= t_prev_s))
+        return F16D_E_INVALID_ARG;
+    l_sim *s = e->host;
+    lua_State *L = e->L;
+    s->cb_err_set = 0;
+    s->L = L;
+    s->host_time_s = t_prev_s;
+    s->state_ok = 0;
+    if (l_callbacks_active(s)) {
+        lua_pushcfunction(L, l_pcall_msgh);
+        lua_pushcfunction(L, host_triggers);
+        lua_pushlightuserdata(L, e);
+        l_budget_reset(e);
+        int rc = lua_pcall(L, 1, 0, -3);
+        l_budget_reset(e);
+        if (rc != LUA_OK) {
+            const char *m = lua_tostring(L, -1);
+            strncpy(s->cb_err, m ? m : "error", sizeof s->cb_err - 1);
+            s->cb_err[sizeof s->cb_err - 1] = 0;
+            s->cb_err_set = 1;
+            lua_pop(L, 2);
+            return F16D_E_CALLBACK;
+        }
+        lua_pop(L, 1);
+    }
+    f16d_status st = f16d_damage_update(s->damage, t_prev_s, t_curr_s, n_fired);
+    s->host_time_s = t_curr_s;
+    if (st == F16D_OK && s->cb_err_set)
+        st = F16D_E_CALLBACK;
+    return st;
+}

@@ -1,0 +1,150 @@
+/*
+ * l_internal.h — what the Lua binding files share: the sim userdata (one
+ * struct for a sim that owns its plant and for a host damage handle), the
+ * resolved-property reference, and the registration entry of each binding
+ * file. Bindings use only include/f16damage.h and the Lua C API.
+ */
+#ifndef F16D_L_INTERNAL_H
+#define F16D_L_INTERNAL_H
+
+#include <lauxlib.h>
+#include <lua.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "f16damage.h"
+#include "f16d_lua.h"
+
+#define L_SIM_MT "f16damage.sim"
+#define L_STATEVIEW_MT "f16damage.state"
+#define L_PROP_MT "f16damage.property"
+#define L_WRITER_MT "f16damage.writer"
+
+/* Registry keys (plain strings: the module may be loaded into a stock lua). */
+#define L_REG_HEALTHY "f16damage.healthy"   /* true: the healthy comparison run */
+#define L_REG_PARAMS "f16damage.params"     /* table name -> value (--set) */
+#define L_REG_SEED "f16damage.seed"         /* integer scenario seed */
+#define L_REG_DT "f16damage.dt_override"    /* number, > 0 to override dt */
+#define L_REG_ENGINE "f16damage.engine"     /* light userdata: the f16d_lua engine */
+
+/* ----------------------------------------------------------- properties */
+typedef enum l_prop_group {
+    LP_TIME, LP_STATE, LP_CMD, LP_EFF, LP_OUT, LP_MASS, LP_GEOM,
+    LP_SECTION, LP_ENGINE, LP_SURFACE
+} l_prop_group;
+
+typedef struct l_prop_def {
+    const char *path;  /* JSBSim-style, unit in the name */
+    const char *unit;
+    const char *desc;
+    l_prop_group group;
+    size_t offset;     /* into the group's struct, or an index */
+    int writable;
+} l_prop_def;
+
+/* A property resolved once: the definition plus an index (section number,
+ * surface slot). Getters read the sim's per-step caches. */
+typedef struct l_prop_ref {
+    const l_prop_def *def;
+    size_t index;
+} l_prop_ref;
+
+/* ----------------------------------------------------------- the sim */
+typedef struct l_trigger {
+    int pred_ref;      /* registry ref of the predicate */
+    int action_ref;    /* registry ref of a function, or LUA_NOREF */
+    f16d_event event;  /* used when action_ref == LUA_NOREF */
+    int persistent, continuous;
+    double delay_s;
+    int armed;         /* may fire (once-only triggers disarm for good) */
+    int was_true;
+    double true_since_s;
+    int fired_count;
+} l_trigger;
+
+typedef struct l_logic {
+    struct l_sim *owner;
+    int fn_ref;
+    char surface[F16D_NAME_MAX];
+} l_logic;
+
+typedef struct l_sim {
+    f16d_sim *sim;          /* NULL for a host damage handle or once closed */
+    f16d_damage *damage;    /* the sim's, or the host's (not owned) */
+    int closed;
+    lua_State *L;           /* main thread, for engine callbacks */
+    f16d_lua_host_state_fn host_fn;
+    void *host_user;
+    double host_time_s;
+
+    /* per-step caches, refreshed lazily; valid while stamp == step count */
+    f16d_state state;
+    f16d_controls cmd, eff;
+    f16d_outputs out;
+    f16d_mass_properties mass;
+    f16d_geometry geom;
+    uint64_t state_stamp, out_stamp, mass_stamp, damage_version;
+    int state_ok, out_ok, mass_ok;
+
+    /* initial condition for reset() (set by trim and set_state) */
+    f16d_state ic_state;
+    f16d_controls ic_cmd;
+    int has_ic;
+
+    int on_step_ref, on_event_ref;
+    l_trigger *triggers;
+    size_t n_triggers, cap_triggers;
+    l_logic **logics;
+    size_t n_logics, cap_logics;
+
+    /* a callback's failure, raised by the binding after the engine returns */
+    char cb_err[1024];
+    int cb_err_set;
+
+    l_prop_ref *props;      /* every property of this aircraft */
+    size_t n_props;
+} l_sim;
+
+/* ----------------------------------------------------------- sim core (l_sim.c) */
+int l_sim_register(lua_State *L);           /* metatable + f16damage.sim */
+l_sim *l_sim_check(lua_State *L, int idx);  /* luaL_checkudata + not closed */
+l_sim *l_sim_push_host(lua_State *L, f16d_damage *damage, f16d_lua_host_state_fn fn, void *user);
+double l_sim_time(const l_sim *s);
+void l_sim_push_self(lua_State *L, l_sim *s); /* the userdata of s */
+void l_sim_refresh_state(l_sim *s);         /* fills s->state, s->cmd if stale */
+int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what);
+int l_sim_healthy_run(lua_State *L);        /* nonzero in the healthy comparison run */
+
+/* ----------------------------------------------------------- events (l_event.c) */
+void l_event_register(lua_State *L, int module_idx);
+void l_event_methods(lua_State *L);         /* adds schedule/inject/... to table on top */
+void l_event_check(lua_State *L, int idx, f16d_event *out); /* raises on a bad table */
+void l_event_push(lua_State *L, const f16d_event *ev);
+const char *l_failure_mode_name(f16d_failure_mode m);
+
+/* ----------------------------------------------------------- properties (l_props.c) */
+void l_props_init(lua_State *L, l_sim *s);  /* builds s->props and the lookup table */
+int l_props_lookup(lua_State *L, int sim_idx, int key_idx); /* id or -1 */
+double l_prop_get(lua_State *L, l_sim *s, const l_prop_ref *ref);
+void l_prop_set(lua_State *L, l_sim *s, const l_prop_ref *ref, double v);
+void l_props_methods(lua_State *L);
+void l_props_register(lua_State *L);
+int l_stateview_push(lua_State *L, int sim_idx); /* the reusable state argument */
+void l_prop_name(const l_prop_ref *ref, const f16d_damage *d, char *buf, size_t n);
+
+/* ----------------------------------------------------------- callbacks (l_callbacks.c) */
+void l_callbacks_methods(lua_State *L);
+int l_callbacks_active(const l_sim *s);      /* per-step Lua work registered */
+void l_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s); /* triggers, on_step */
+void l_callbacks_release(lua_State *L, l_sim *s);
+int l_pcall_msgh(lua_State *L);              /* message handler with traceback */
+
+/* ----------------------------------------------------------- run (l_run.c) */
+void l_run_methods(lua_State *L);
+void l_sim_advance(lua_State *L, int sim_idx, l_sim *s, uint64_t n_steps);
+
+/* ----------------------------------------------------------- engine glue */
+int l_interrupted(lua_State *L);             /* engine interrupt flag set */
+void l_preload_embedded(lua_State *L);
+
+#endif

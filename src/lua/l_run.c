@@ -1,0 +1,400 @@
+/*
+ * l_run.c — stepping and runs: the step loop shared by sim:step and
+ * sim:run (per-step Lua work only when callbacks are registered, otherwise
+ * whole blocks of C steps), and sim:run{until_s=, log=path|table, every=n,
+ * properties={...}, summary=path} which samples resolved properties every
+ * n steps into a CSV file (header of property paths) or a Lua table, and
+ * writes a JSON summary (events fired, min/max of logged quantities, final
+ * state, seed, versions). Files are written to "<path>.tmp" and renamed
+ * when the run completes; a failed run leaves "<path>.incomplete" and no
+ * complete-looking file (a to-be-closed writer does this on any error).
+ */
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "l_internal.h"
+
+#define BLOCK_STEPS 4096u /* C steps between interrupt checks when no Lua runs */
+
+/* ---------------------------------------------------------- step loop */
+static void check_step(lua_State *L, l_sim *s, f16d_status st)
+{
+    if (st != F16D_OK || s->cb_err_set)
+        l_sim_raise(L, s, st == F16D_OK ? F16D_E_CALLBACK : st, "step");
+}
+
+void l_sim_advance(lua_State *L, int sim_idx, l_sim *s, uint64_t n_steps)
+{
+    if (!s->sim)
+        luaL_error(L, "not available on a host damage handle (no plant)");
+    if (!l_callbacks_active(s)) {
+        while (n_steps > 0) {
+            uint64_t k = n_steps < BLOCK_STEPS ? n_steps : BLOCK_STEPS;
+            check_step(L, s, f16d_sim_step(s->sim, k));
+            n_steps -= k;
+            if (n_steps && l_interrupted(L))
+                luaL_error(L, "interrupted");
+        }
+        return;
+    }
+    for (uint64_t i = 0; i < n_steps; i++) {
+        l_callbacks_before_step(L, sim_idx, s);
+        check_step(L, s, f16d_sim_step(s->sim, 1));
+    }
+}
+
+/* ---------------------------------------------------------- the writer */
+typedef struct writer {
+    FILE *csv;
+    char csv_path[1024], json_path[1024];
+    int committed;
+} writer;
+
+static void tmp_name(char *buf, size_t n, const char *path, const char *suffix)
+{
+    snprintf(buf, n, "%s%s", path, suffix);
+}
+
+static void mark_incomplete(writer *w, const char *why)
+{
+    char tmp[1100], inc[1100];
+    if (w->csv) {
+        fclose(w->csv);
+        w->csv = NULL;
+        tmp_name(tmp, sizeof tmp, w->csv_path, ".tmp");
+        tmp_name(inc, sizeof inc, w->csv_path, ".incomplete");
+        rename(tmp, inc);
+        remove(w->csv_path);
+    }
+    if (w->json_path[0]) {
+        tmp_name(inc, sizeof inc, w->json_path, ".incomplete");
+        FILE *f = fopen(inc, "w");
+        if (f) {
+            cJSON *o = cJSON_CreateObject();
+            cJSON_AddBoolToObject(o, "complete", 0);
+            cJSON_AddStringToObject(o, "error", why ? why : "run stopped");
+            char *txt = cJSON_Print(o);
+            if (txt)
+                fputs(txt, f);
+            free(txt);
+            cJSON_Delete(o);
+            fclose(f);
+        }
+        remove(w->json_path);
+        w->json_path[0] = 0;
+    }
+}
+
+static int w_close(lua_State *L)
+{
+    writer *w = (writer *)luaL_checkudata(L, 1, L_WRITER_MT);
+    if (!w->committed) {
+        w->committed = 1;
+        mark_incomplete(w, lua_tostring(L, 2));
+    }
+    return 0;
+}
+
+/* ---------------------------------------------------------- summary */
+static int write_json_atomic(const char *path, cJSON *o)
+{
+    char tmp[1100];
+    char *txt = cJSON_Print(o);
+    int ok = 0;
+    if (!txt)
+        return 0;
+    tmp_name(tmp, sizeof tmp, path, ".tmp");
+    FILE *f = fopen(tmp, "w");
+    if (f) {
+        ok = fputs(txt, f) >= 0 && fputc('\n', f) != EOF;
+        ok = (fclose(f) == 0) && ok;
+        if (ok)
+            ok = rename(tmp, path) == 0;
+        else
+            remove(tmp);
+    }
+    free(txt);
+    return ok;
+}
+
+/* Builds the summary as a Lua table (returned by run) and as JSON. */
+static cJSON *summary(lua_State *L, l_sim *s, const int *ids, size_t n_ids, const double *mn,
+                      const double *mx, double t0, uint64_t steps)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON *ev = cJSON_AddArrayToObject(o, "events");
+    cJSON *jmin = cJSON_CreateObject(), *jmax = cJSON_CreateObject(), *fin = cJSON_CreateObject();
+    lua_Integer seed = 1;
+    lua_getfield(L, LUA_REGISTRYINDEX, L_REG_SEED);
+    if (lua_isinteger(L, -1))
+        seed = lua_tointeger(L, -1);
+    lua_pop(L, 1);
+    cJSON_AddBoolToObject(o, "complete", 1);
+    cJSON_AddNumberToObject(o, "seed", (double)seed);
+    cJSON_AddStringToObject(o, "f16damage_version", f16d_version());
+    cJSON_AddStringToObject(o, "lua_version", LUA_RELEASE);
+    cJSON_AddNumberToObject(o, "t_start_s", t0);
+    cJSON_AddNumberToObject(o, "t_end_s", f16d_sim_time(s->sim));
+    cJSON_AddNumberToObject(o, "steps", (double)steps);
+    lua_createtable(L, 0, 8); /* the Lua summary */
+    lua_pushinteger(L, seed);
+    lua_setfield(L, -2, "seed");
+    lua_pushnumber(L, f16d_sim_time(s->sim));
+    lua_setfield(L, -2, "t_end_s");
+    lua_pushinteger(L, (lua_Integer)steps);
+    lua_setfield(L, -2, "steps");
+    size_t n_ev = f16d_damage_log_count(s->damage);
+    lua_createtable(L, (int)n_ev, 0);
+    for (size_t i = 0; i < n_ev; i++) {
+        f16d_event_log_entry e;
+        if (f16d_damage_log_entry(s->damage, i, &e) != F16D_OK)
+            break;
+        cJSON *je = cJSON_CreateObject();
+        cJSON_AddNumberToObject(je, "t_s", e.time_s);
+        l_event_push(L, &e.event);
+        lua_getfield(L, -1, "type");
+        cJSON_AddStringToObject(je, "type", lua_tostring(L, -1));
+        lua_pop(L, 1);
+        cJSON_AddStringToObject(je, "label", e.event.label);
+        cJSON_AddStringToObject(je, "change", e.change);
+        cJSON_AddItemToArray(ev, je);
+        lua_pushnumber(L, e.time_s);
+        lua_setfield(L, -2, "fired_at");
+        lua_pushstring(L, e.change);
+        lua_setfield(L, -2, "change");
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    lua_setfield(L, -2, "events");
+    lua_newtable(L);
+    lua_newtable(L);
+    for (size_t i = 0; i < n_ids; i++) {
+        char name[128];
+        l_prop_name(&s->props[ids[i]], s->damage, name, sizeof name);
+        cJSON_AddNumberToObject(jmin, name, mn[i]);
+        cJSON_AddNumberToObject(jmax, name, mx[i]);
+        lua_pushnumber(L, mn[i]);
+        lua_setfield(L, -3, name);
+        lua_pushnumber(L, mx[i]);
+        lua_setfield(L, -2, name);
+    }
+    lua_setfield(L, -3, "max");
+    lua_setfield(L, -2, "min");
+    lua_newtable(L);
+    for (size_t i = 0; i < s->n_props; i++) {
+        const l_prop_def *d = s->props[i].def;
+        if (d->group != LP_STATE && d->group != LP_TIME && d->group != LP_SECTION)
+            continue;
+        char name[128];
+        double v = l_prop_get(L, s, &s->props[i]);
+        l_prop_name(&s->props[i], s->damage, name, sizeof name);
+        cJSON_AddNumberToObject(fin, name, v);
+        lua_pushnumber(L, v);
+        lua_setfield(L, -2, name);
+    }
+    lua_setfield(L, -2, "final");
+    cJSON_AddItemToObject(o, "min", jmin);
+    cJSON_AddItemToObject(o, "max", jmax);
+    cJSON_AddItemToObject(o, "final", fin);
+    return o;
+}
+
+/* ---------------------------------------------------------- run */
+static const char *const default_props[] = {
+    "sim/time-sec", "velocities/vt-mps", "aero/alpha-rad", "aero/beta-rad",
+    "attitude/phi-rad", "attitude/theta-rad", "attitude/psi-rad", "velocities/p-rad_sec",
+    "velocities/q-rad_sec", "velocities/r-rad_sec", "position/h-m", "propulsion/power-pct"};
+
+static void sample(lua_State *L, l_sim *s, writer *w, int log_idx, const int *ids, size_t n,
+                   double *mn, double *mx, lua_Integer row)
+{
+    for (size_t i = 0; i < n; i++) {
+        double v = l_prop_get(L, s, &s->props[ids[i]]);
+        if (v < mn[i] || isnan(mn[i]))
+            mn[i] = v;
+        if (v > mx[i] || isnan(mx[i]))
+            mx[i] = v;
+        if (w->csv)
+            fprintf(w->csv, i ? ",%.17g" : "%.17g", v);
+        if (log_idx) {
+            lua_rawgeti(L, -1, (lua_Integer)i + 1); /* the column array */
+            lua_pushnumber(L, v);
+            lua_rawseti(L, -2, row);
+            lua_pop(L, 1);
+        }
+    }
+    if (w->csv && fputc('\n', w->csv) == EOF)
+        luaL_error(L, "run: cannot write the log '%s'", w->csv_path);
+}
+
+static int m_run(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    if (!s->sim)
+        return luaL_error(L, "run: not available on a host damage handle (no plant)");
+    luaL_checktype(L, 2, LUA_TTABLE);
+    lua_settop(L, 2);
+    f16d_sim_config cfg;
+    f16d_sim_config_get(s->sim, &cfg);
+    double t0 = f16d_sim_time(s->sim);
+    lua_getfield(L, 2, "until_s");
+    if (!lua_isnumber(L, -1))
+        return luaL_error(L, "run: 'until_s' (number of seconds) required");
+    double until_s = lua_tonumber(L, -1);
+    lua_getfield(L, 2, "every");
+    lua_Integer every = lua_isnil(L, -1) ? 1 : lua_tointeger(L, -1);
+    lua_pop(L, 2);
+    if (!isfinite(until_s))
+        return luaL_error(L, "run: 'until_s' must be finite");
+    if (every < 1)
+        return luaL_error(L, "run: 'every' must be an integer >= 1");
+
+    /* Resolve every property before any step or file. 3 = id array. */
+    int *ids;
+    size_t n_ids;
+    int ty = lua_getfield(L, 2, "properties");
+    if (ty == LUA_TTABLE) {
+        n_ids = (size_t)lua_rawlen(L, 3) + 1;
+        ids = (int *)lua_newuserdatauv(L, n_ids * sizeof *ids, 0);
+        lua_pushliteral(L, "sim/time-sec");
+        ids[0] = l_props_lookup(L, 1, -1);
+        lua_pop(L, 1);
+        for (size_t i = 1; i < n_ids; i++) {
+            lua_rawgeti(L, 3, (lua_Integer)i);
+            ids[i] = l_props_lookup(L, 1, -1);
+            if (ids[i] < 0)
+                return luaL_error(L, "run: unknown property '%s'",
+                                  lua_tostring(L, -1) ? lua_tostring(L, -1) : "?");
+            lua_pop(L, 1);
+        }
+    } else if (ty == LUA_TNIL) {
+        n_ids = sizeof default_props / sizeof default_props[0];
+        ids = (int *)lua_newuserdatauv(L, n_ids * sizeof *ids, 0);
+        for (size_t i = 0; i < n_ids; i++) {
+            lua_pushstring(L, default_props[i]);
+            ids[i] = l_props_lookup(L, 1, -1);
+            lua_pop(L, 1);
+        }
+    } else {
+        return luaL_error(L, "run: 'properties' must be a list of property paths");
+    }
+    lua_replace(L, 3);
+    double *mn = (double *)lua_newuserdatauv(L, 2 * n_ids * sizeof(double), 0); /* 4 */
+    double *mx = mn + n_ids;
+    for (size_t i = 0; i < 2 * n_ids; i++)
+        mn[i] = NAN;
+
+    /* 5 = writer (to-be-closed), 6 = log table or nil */
+    writer *w = (writer *)lua_newuserdatauv(L, sizeof *w, 0);
+    memset(w, 0, sizeof *w);
+    w->committed = 1;
+    luaL_setmetatable(L, L_WRITER_MT);
+    lua_toclose(L, 5);
+    int log_idx = 0;
+    lua_getfield(L, 2, "log");
+    lua_getfield(L, 2, "csv"); /* a CSV path in addition to a log table */
+    lua_getfield(L, 2, "summary");
+    const char *sum_path = lua_tostring(L, -1);
+    const char *csv_path = lua_type(L, 6) == LUA_TSTRING ? lua_tostring(L, 6) : lua_tostring(L, 7);
+    if (!lua_isnil(L, 7) && !lua_isstring(L, 7))
+        return luaL_error(L, "run: 'csv' must be a file path");
+    if (csv_path) {
+        const char *p = csv_path;
+        if (strlen(p) + 16 > sizeof w->csv_path)
+            return luaL_error(L, "run: log path too long");
+        snprintf(w->csv_path, sizeof w->csv_path, "%s", p);
+        if (!sum_path) {
+            size_t k = strlen(p);
+            if (k > 4 && strcmp(p + k - 4, ".csv") == 0)
+                snprintf(w->json_path, sizeof w->json_path, "%.*s.json", (int)(k - 4), p);
+            else
+                snprintf(w->json_path, sizeof w->json_path, "%s.json", p);
+        }
+    }
+    if (lua_istable(L, 6))
+        log_idx = 6;
+    else if (!lua_isnil(L, 6) && lua_type(L, 6) != LUA_TSTRING)
+        return luaL_error(L, "run: 'log' must be a file path or a table");
+    if (sum_path) {
+        if (strlen(sum_path) + 16 > sizeof w->json_path)
+            return luaL_error(L, "run: summary path too long");
+        snprintf(w->json_path, sizeof w->json_path, "%s", sum_path);
+    }
+    lua_pop(L, 2);
+    if (w->csv_path[0] || w->json_path[0])
+        w->committed = 0; /* from here an error marks the outputs incomplete */
+    if (w->csv_path[0]) {
+        char tmp[1100];
+        tmp_name(tmp, sizeof tmp, w->csv_path, ".tmp");
+        w->csv = fopen(tmp, "w");
+        if (!w->csv)
+            return luaL_error(L, "run: cannot open the log '%s'", w->csv_path);
+    }
+    /* header */
+    if (log_idx) {
+        lua_settop(L, 6);
+        lua_createtable(L, (int)n_ids, 0); /* 7: columns by index */
+    }
+    for (size_t i = 0; i < n_ids; i++) {
+        char name[128];
+        l_prop_name(&s->props[ids[i]], s->damage, name, sizeof name);
+        if (w->csv)
+            fprintf(w->csv, i ? ",%s" : "%s", name);
+        if (log_idx) {
+            lua_newtable(L);
+            lua_pushvalue(L, -1);
+            lua_setfield(L, log_idx, name);
+            lua_rawseti(L, 7, (lua_Integer)i + 1);
+        }
+    }
+    if (w->csv)
+        fputc('\n', w->csv);
+
+    uint64_t n_steps = 0;
+    if (until_s > t0)
+        n_steps = (uint64_t)ceil((until_s - t0) / cfg.dt_s - 1e-9);
+    lua_Integer row = 1;
+    sample(L, s, w, log_idx, ids, n_ids, mn, mx, row++);
+    for (uint64_t done = 0; done < n_steps;) {
+        uint64_t k = n_steps - done < (uint64_t)every ? n_steps - done : (uint64_t)every;
+        l_sim_advance(L, 1, s, k);
+        done += k;
+        sample(L, s, w, log_idx, ids, n_ids, mn, mx, row++);
+    }
+    if (log_idx) {
+        lua_pushinteger(L, row - 1);
+        lua_setfield(L, log_idx, "n");
+    }
+    cJSON *js = summary(L, s, ids, n_ids, mn, mx, t0, n_steps);
+    int ok = 1;
+    if (w->csv) {
+        char tmp[1100];
+        ok = fclose(w->csv) == 0;
+        w->csv = NULL;
+        tmp_name(tmp, sizeof tmp, w->csv_path, ".tmp");
+        ok = ok && rename(tmp, w->csv_path) == 0;
+    }
+    if (ok && w->json_path[0])
+        ok = write_json_atomic(w->json_path, js);
+    cJSON_Delete(js);
+    if (!ok)
+        return luaL_error(L, "run: cannot write outputs ('%s', '%s')", w->csv_path,
+                          w->json_path);
+    w->committed = 1;
+    return 1;
+}
+
+void l_run_methods(lua_State *L)
+{
+    static const luaL_Reg m[] = {{"run", m_run}, {NULL, NULL}};
+    luaL_setfuncs(L, m, 0);
+    if (luaL_newmetatable(L, L_WRITER_MT)) {
+        lua_pushcfunction(L, w_close);
+        lua_setfield(L, -2, "__close");
+        lua_pushcfunction(L, w_close);
+        lua_setfield(L, -2, "__gc");
+    }
+    lua_pop(L, 1);
+}

@@ -1,0 +1,554 @@
+/*
+ * l_sim.c — the sim userdata: f16damage.sim{...} builds an f16d_sim
+ * (aircraft, dt, integrator, controls layout, physics, reference geometry,
+ * constant airspeed, xcg), and the same userdata type wraps a host's damage
+ * handle (no plant). Metatable: __index (methods, then the fields state,
+ * mass, geometry, controls, t, dt, steps), __gc, __close, __tostring.
+ * Also: trim, reset, set_state, set_controls, config.
+ *
+ * The userdata is created in a safe empty state before any resource is
+ * acquired, so __gc is always correct; closed objects raise on use.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "l_internal.h"
+
+/* ---------------------------------------------------------- helpers */
+int l_sim_healthy_run(lua_State *L)
+{
+    int on = lua_getfield(L, LUA_REGISTRYINDEX, L_REG_HEALTHY) != LUA_TNIL &&
+             lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    return on;
+}
+
+l_sim *l_sim_check(lua_State *L, int idx)
+{
+    l_sim *s = (l_sim *)luaL_checkudata(L, idx, L_SIM_MT);
+    if (s->closed || !s->damage)
+        luaL_error(L, "sim is closed");
+    s->L = L; /* engine callbacks run on the thread that called into the engine */
+    return s;
+}
+
+/* A weak table light(l_sim*) -> userdata, so engine callbacks can push the
+ * sim (for the state view) without a strong reference cycle. */
+#define L_REG_SIMS "f16damage.sims"
+
+static void sims_table(lua_State *L)
+{
+    if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_SIMS) == LUA_TTABLE)
+        return;
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_createtable(L, 0, 1);
+    lua_pushliteral(L, "v");
+    lua_setfield(L, -2, "__mode");
+    lua_setmetatable(L, -2);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, LUA_REGISTRYINDEX, L_REG_SIMS);
+}
+
+void l_sim_push_self(lua_State *L, l_sim *s)
+{
+    sims_table(L);
+    lua_rawgetp(L, -1, s);
+    lua_remove(L, -2);
+}
+
+static l_sim *check_plant(lua_State *L, int idx)
+{
+    l_sim *s = l_sim_check(L, idx);
+    if (!s->sim)
+        luaL_error(L, "not available on a host damage handle (no plant)");
+    return s;
+}
+
+double l_sim_time(const l_sim *s)
+{
+    return s->sim ? f16d_sim_time(s->sim) : s->host_time_s;
+}
+
+/* Raises with the C library's message when st != OK (a stored callback
+ * error first: it is the cause). Returns 0 for tail calls. */
+int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what)
+{
+    if (st == F16D_OK)
+        return 0;
+    if (s->cb_err_set) {
+        s->cb_err_set = 0;
+        lua_pushstring(L, s->cb_err);
+        return lua_error(L);
+    }
+    const char *msg = s->sim ? f16d_sim_errmsg(s->sim) : f16d_damage_errmsg(s->damage);
+    const char *dmsg = f16d_damage_errmsg(s->damage);
+    if ((!msg || !*msg) && dmsg)
+        msg = dmsg;
+    return luaL_error(L, "%s: %s%s%s", what, f16d_strerror(st), msg && *msg ? ": " : "",
+                      msg ? msg : "");
+}
+
+void l_sim_refresh_state(l_sim *s)
+{
+    if (s->sim) {
+        uint64_t n = f16d_sim_step_count(s->sim);
+        if (s->state_ok && s->state_stamp == n)
+            return;
+        f16d_sim_get_state(s->sim, &s->state);
+        f16d_sim_get_controls(s->sim, &s->cmd);
+        if (f16d_sim_get_effective_controls(s->sim, &s->eff) != F16D_OK)
+            s->eff = s->cmd;
+        s->state_stamp = n;
+        s->state_ok = 1;
+    } else if (s->host_fn) {
+        f16d_state st;
+        if (s->host_fn(s->host_user, s->host_time_s, &st) == F16D_OK)
+            s->state = st;
+        s->state_ok = 1;
+    }
+}
+
+/* Any change made from Lua (set_state, trim, reset, set) invalidates caches. */
+static void invalidate(l_sim *s)
+{
+    s->state_ok = s->out_ok = s->mass_ok = 0;
+}
+
+/* ---------------------------------------------------------- option parsing */
+static int opt_enum(lua_State *L, int t, const char *k, const char *const *names, int dflt)
+{
+    int v = dflt;
+    if (lua_getfield(L, t, k) != LUA_TNIL) {
+        const char *s = lua_tostring(L, -1);
+        v = -1;
+        for (int i = 0; s && names[i]; i++)
+            if (strcmp(s, names[i]) == 0)
+                v = i;
+        if (v < 0)
+            luaL_error(L, "sim option '%s': unknown value '%s'", k, s ? s : luaL_typename(L, -1));
+    }
+    lua_pop(L, 1);
+    return v;
+}
+
+static double opt_number(lua_State *L, int t, const char *k, double dflt)
+{
+    double v = dflt;
+    if (lua_getfield(L, t, k) != LUA_TNIL) {
+        if (!lua_isnumber(L, -1))
+            luaL_error(L, "option '%s': number expected, got %s", k, luaL_typename(L, -1));
+        v = lua_tonumber(L, -1);
+    }
+    lua_pop(L, 1);
+    return v;
+}
+
+static const char *const integrators[] = {"rk4", "euler", NULL};
+static const char *const layouts[] = {"split_stab", "legacy", NULL};
+static const char *const physics_names[] = {"seed", "consistent", NULL};
+static const char *const refgeoms[] = {"effective", "base", NULL};
+
+static void push_new_userdata(lua_State *L)
+{
+    l_sim *s = (l_sim *)lua_newuserdatauv(L, sizeof(l_sim), 2);
+    memset(s, 0, sizeof *s);
+    s->on_step_ref = s->on_event_ref = LUA_NOREF;
+    s->closed = 1; /* until a resource is attached */
+    luaL_setmetatable(L, L_SIM_MT);
+    s->L = L;
+    sims_table(L);
+    lua_pushvalue(L, -2);
+    lua_rawsetp(L, -2, s);
+    lua_pop(L, 1);
+}
+
+/* f16damage.sim{aircraft=nil|path, dt=, integrator=, controls=, physics=,
+ * reference_geometry=, constant_airspeed=, xcg=} */
+static int l_sim_new(lua_State *L)
+{
+    f16d_sim_config cfg;
+    f16d_aircraft *ac = NULL;
+    char err[512] = "";
+    f16d_sim_config_default(&cfg);
+    if (lua_isnoneornil(L, 1))
+        lua_newtable(L);
+    lua_settop(L, 1);
+    luaL_checktype(L, 1, LUA_TTABLE);
+    cfg.dt_s = opt_number(L, 1, "dt", cfg.dt_s);
+    lua_getfield(L, LUA_REGISTRYINDEX, L_REG_DT);
+    if (lua_isnumber(L, -1) && lua_tonumber(L, -1) > 0.0)
+        cfg.dt_s = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    cfg.integrator = (f16d_integrator)opt_enum(L, 1, "integrator", integrators, (int)cfg.integrator);
+    cfg.controls_layout = (f16d_controls_layout)opt_enum(L, 1, "controls", layouts,
+                                                         (int)cfg.controls_layout);
+    cfg.physics = (f16d_physics)opt_enum(L, 1, "physics", physics_names, (int)cfg.physics);
+    cfg.reference_geometry = (f16d_reference_geometry)opt_enum(L, 1, "reference_geometry",
+                                                               refgeoms,
+                                                               (int)cfg.reference_geometry);
+    cfg.xcg = opt_number(L, 1, "xcg", cfg.xcg);
+    lua_getfield(L, 1, "constant_airspeed");
+    cfg.constant_airspeed = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    if (!(cfg.dt_s > 0.0) || !isfinite(cfg.dt_s))
+        return luaL_error(L, "sim option 'dt': must be a positive number of seconds");
+    const char *ac_path = NULL;
+    if (lua_getfield(L, 1, "aircraft") != LUA_TNIL) {
+        ac_path = lua_tostring(L, -1);
+        if (!ac_path)
+            return luaL_error(L, "sim option 'aircraft': path of a geometry JSON expected");
+    }
+    lua_pop(L, 1);
+
+    push_new_userdata(L);
+    l_sim *s = (l_sim *)lua_touserdata(L, -1);
+    if (ac_path) {
+        f16d_status st = f16d_aircraft_load_json(&ac, ac_path, err, sizeof err);
+        if (st != F16D_OK)
+            return luaL_error(L, "sim: aircraft '%s': %s: %s", ac_path, f16d_strerror(st), err);
+        cfg.aircraft = ac;
+    }
+    f16d_status st = f16d_sim_new(&s->sim, &cfg);
+    f16d_aircraft_free(ac); /* the sim keeps a copy */
+    if (st != F16D_OK)
+        return luaL_error(L, "sim: %s", f16d_strerror(st));
+    s->damage = f16d_sim_damage(s->sim);
+    s->closed = 0;
+    l_props_init(L, s);
+    return 1;
+}
+
+l_sim *l_sim_push_host(lua_State *L, f16d_damage *damage, f16d_lua_host_state_fn fn, void *user)
+{
+    push_new_userdata(L);
+    l_sim *s = (l_sim *)lua_touserdata(L, -1);
+    s->damage = damage;
+    s->host_fn = fn;
+    s->host_user = user;
+    s->closed = 0;
+    l_props_init(L, s);
+    return s;
+}
+
+/* ---------------------------------------------------------- lifecycle */
+static void release(lua_State *L, l_sim *s)
+{
+    if (s->closed)
+        return;
+    s->closed = 1;
+    if (s->sim) {
+        f16d_sim_free(s->sim); /* frees its damage; no callback can run after */
+    } else if (s->damage) {
+        f16d_damage_set_callback(s->damage, NULL, NULL);
+    }
+    s->sim = NULL;
+    s->damage = NULL;
+    l_callbacks_release(L, s);
+    free(s->props);
+    s->props = NULL;
+    s->n_props = 0;
+}
+
+static int m_gc(lua_State *L)
+{
+    l_sim *s = (l_sim *)luaL_checkudata(L, 1, L_SIM_MT);
+    release(L, s);
+    return 0;
+}
+
+static int m_tostring(lua_State *L)
+{
+    l_sim *s = (l_sim *)luaL_checkudata(L, 1, L_SIM_MT);
+    if (s->closed)
+        lua_pushstring(L, "f16damage.sim (closed)");
+    else if (!s->sim)
+        lua_pushfstring(L, "f16damage.damage (host) t=%f", s->host_time_s);
+    else
+        lua_pushfstring(L, "f16damage.sim t=%f steps=%I", f16d_sim_time(s->sim),
+                        (lua_Integer)f16d_sim_step_count(s->sim));
+    return 1;
+}
+
+/* ---------------------------------------------------------- state tables */
+static void set_num(lua_State *L, const char *k, double v)
+{
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, k);
+}
+
+#define STATE_FIELDS(X) X(airspeed_mps) X(alpha_rad) X(beta_rad) X(phi_rad) X(theta_rad) \
+    X(psi_rad) X(p_rps) X(q_rps) X(r_rps) X(north_m) X(east_m) X(altitude_m) X(power_pct) \
+    X(stab_left_rad) X(stab_right_rad) X(aileron_rad) X(rudder_rad)
+#define CTRL_FIELDS(X) X(throttle) X(stab_left_rad) X(stab_right_rad) X(aileron_rad) X(rudder_rad)
+
+static void push_state(lua_State *L, const f16d_state *st)
+{
+    lua_createtable(L, 0, F16D_STATE_COUNT);
+#define X(f) set_num(L, #f, st->f);
+    STATE_FIELDS(X)
+#undef X
+}
+
+static void push_controls(lua_State *L, const f16d_controls *c)
+{
+    lua_createtable(L, 0, 5);
+#define X(f) set_num(L, #f, c->f);
+    CTRL_FIELDS(X)
+#undef X
+}
+
+/* Reads a state table over `st` (missing fields keep their value). */
+static void read_state(lua_State *L, int t, f16d_state *st)
+{
+    luaL_checktype(L, t, LUA_TTABLE);
+#define X(f) st->f = opt_number(L, t, #f, st->f);
+    STATE_FIELDS(X)
+#undef X
+}
+
+static void read_controls(lua_State *L, int t, f16d_controls *c)
+{
+    luaL_checktype(L, t, LUA_TTABLE);
+#define X(f) c->f = opt_number(L, t, #f, c->f);
+    CTRL_FIELDS(X)
+#undef X
+    if (lua_getfield(L, t, "elevator_rad") != LUA_TNIL) {
+        if (!lua_isnumber(L, -1))
+            luaL_error(L, "option 'elevator_rad': number expected");
+        c->stab_left_rad = c->stab_right_rad = lua_tonumber(L, -1);
+    }
+    lua_pop(L, 1);
+}
+
+static void push_mass(lua_State *L, l_sim *s)
+{
+    f16d_mass_properties m;
+    l_sim_raise(L, s, f16d_damage_mass_properties(s->damage, &m), "mass");
+    lua_createtable(L, 0, 3);
+    set_num(L, "mass_kg", m.mass_kg);
+    lua_createtable(L, 3, 0);
+    for (int i = 0; i < 3; i++) {
+        lua_pushnumber(L, m.cg_m[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "cg_m");
+    static const char *const in[] = {"Ixx_kgm2", "Iyy_kgm2", "Izz_kgm2",
+                                     "Ixy_kgm2", "Ixz_kgm2", "Iyz_kgm2"};
+    for (int i = 0; i < 6; i++)
+        set_num(L, in[i], m.inertia_kgm2[i]);
+}
+
+static void push_geometry(lua_State *L, l_sim *s)
+{
+    f16d_sim_config cfg;
+    f16d_geometry g;
+    f16d_reference_geometry mode = F16D_REFGEOM_EFFECTIVE;
+    if (s->sim && f16d_sim_config_get(s->sim, &cfg) == F16D_OK)
+        mode = cfg.reference_geometry;
+    l_sim_raise(L, s, f16d_damage_geometry(s->damage, mode, &g), "geometry");
+    lua_createtable(L, 0, 9);
+    set_num(L, "S_m2", g.S_m2);
+    set_num(L, "b_m", g.b_m);
+    set_num(L, "cbar_m", g.cbar_m);
+    set_num(L, "sections_S_m2", g.sections_S_m2);
+    set_num(L, "sections_b_m", g.sections_b_m);
+    set_num(L, "sections_cbar_m", g.sections_cbar_m);
+    set_num(L, "base_S_m2", g.base_S_m2);
+    set_num(L, "base_b_m", g.base_b_m);
+    set_num(L, "base_cbar_m", g.base_cbar_m);
+}
+
+/* __index: methods first (upvalue 1), then computed fields. */
+static int m_index(lua_State *L)
+{
+    lua_pushvalue(L, 2);
+    if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNIL)
+        return 1;
+    lua_pop(L, 1);
+    l_sim *s = l_sim_check(L, 1);
+    const char *k = lua_tostring(L, 2);
+    if (!k)
+        return 0;
+    if (strcmp(k, "t") == 0) {
+        lua_pushnumber(L, l_sim_time(s));
+    } else if (strcmp(k, "mass") == 0) {
+        push_mass(L, s);
+    } else if (strcmp(k, "geometry") == 0) {
+        push_geometry(L, s);
+    } else if (strcmp(k, "is_host") == 0) {
+        lua_pushboolean(L, s->sim == NULL);
+    } else if (strcmp(k, "state") == 0) {
+        l_sim_refresh_state(s);
+        push_state(L, &s->state);
+    } else if (!s->sim) {
+        return luaL_error(L, "sim field '%s': not available on a host damage handle", k);
+    } else if (strcmp(k, "controls") == 0) {
+        l_sim_refresh_state(s);
+        push_controls(L, &s->cmd);
+    } else if (strcmp(k, "effective_controls") == 0) {
+        l_sim_refresh_state(s);
+        push_controls(L, &s->eff);
+    } else if (strcmp(k, "steps") == 0) {
+        lua_pushinteger(L, (lua_Integer)f16d_sim_step_count(s->sim));
+    } else if (strcmp(k, "dt") == 0) {
+        f16d_sim_config cfg;
+        f16d_sim_config_get(s->sim, &cfg);
+        lua_pushnumber(L, cfg.dt_s);
+    } else {
+        return 0;
+    }
+    return 1;
+}
+
+/* ---------------------------------------------------------- methods */
+/* sim:trim{altitude_m=, airspeed_mps=, gamma_rad=, turn_rate_rps=,
+ * free_bank=, split_stab=} -> result table; raises if it fails. */
+static int m_trim(lua_State *L)
+{
+    l_sim *s = check_plant(L, 1);
+    f16d_trim_request rq;
+    f16d_trim_result res;
+    memset(&rq, 0, sizeof rq);
+    memset(&res, 0, sizeof res);
+    luaL_checktype(L, 2, LUA_TTABLE);
+    rq.altitude_m = opt_number(L, 2, "altitude_m", 3000.0);
+    rq.airspeed_mps = opt_number(L, 2, "airspeed_mps", 150.0);
+    rq.gamma_rad = opt_number(L, 2, "gamma_rad", 0.0);
+    rq.turn_rate_rps = opt_number(L, 2, "turn_rate_rps", 0.0);
+    lua_getfield(L, 2, "free_bank");
+    rq.free_bank = lua_toboolean(L, -1);
+    lua_getfield(L, 2, "split_stab");
+    rq.split_stab = lua_toboolean(L, -1);
+    lua_pop(L, 2);
+    f16d_status st = f16d_sim_trim(s->sim, &rq, &res);
+    invalidate(s);
+    l_sim_raise(L, s, st, "trim");
+    if (res.status != F16D_OK)
+        return luaL_error(L, "trim: %s%s%s (residual %g)", f16d_strerror(res.status),
+                          res.limit[0] ? ": " : "", res.limit, res.residual);
+    s->ic_state = res.state;
+    s->ic_cmd = res.controls;
+    s->has_ic = 1;
+    lua_createtable(L, 0, 5);
+    push_state(L, &res.state);
+    lua_setfield(L, -2, "state");
+    push_controls(L, &res.controls);
+    lua_setfield(L, -2, "controls");
+    set_num(L, "residual", res.residual);
+    lua_pushinteger(L, res.iterations);
+    lua_setfield(L, -2, "iterations");
+    return 1;
+}
+
+static int m_set_state(lua_State *L)
+{
+    l_sim *s = check_plant(L, 1);
+    f16d_state st;
+    f16d_sim_get_state(s->sim, &st);
+    read_state(L, 2, &st);
+    l_sim_raise(L, s, f16d_sim_set_state(s->sim, &st), "set_state");
+    invalidate(s);
+    s->ic_state = st;
+    f16d_sim_get_controls(s->sim, &s->ic_cmd);
+    s->has_ic = 1;
+    return 0;
+}
+
+static int m_set_controls(lua_State *L)
+{
+    l_sim *s = check_plant(L, 1);
+    f16d_controls c;
+    f16d_sim_get_controls(s->sim, &c);
+    read_controls(L, 2, &c);
+    l_sim_raise(L, s, f16d_sim_set_controls(s->sim, &c), "set_controls");
+    invalidate(s);
+    return 0;
+}
+
+/* sim:reset(): back to the initial condition (last trim or set_state),
+ * time 0, healthy damage state with the profile re-armed, triggers re-armed. */
+static int m_reset(lua_State *L)
+{
+    l_sim *s = check_plant(L, 1);
+    f16d_damage_reset(s->damage);
+    f16d_sim_reset_time(s->sim);
+    if (s->has_ic) {
+        l_sim_raise(L, s, f16d_sim_set_state(s->sim, &s->ic_state), "reset");
+        l_sim_raise(L, s, f16d_sim_set_controls(s->sim, &s->ic_cmd), "reset");
+    }
+    for (size_t i = 0; i < s->n_triggers; i++) {
+        s->triggers[i].armed = 1;
+        s->triggers[i].was_true = 0;
+        s->triggers[i].fired_count = 0;
+    }
+    invalidate(s);
+    return 0;
+}
+
+/* sim:step([n]) -> time after the steps. */
+static int m_step(lua_State *L)
+{
+    l_sim *s = check_plant(L, 1);
+    lua_Integer n = luaL_optinteger(L, 2, 1);
+    luaL_argcheck(L, n >= 0, 2, "step count must be >= 0");
+    l_sim_advance(L, 1, s, (uint64_t)n);
+    lua_pushnumber(L, f16d_sim_time(s->sim));
+    return 1;
+}
+
+static int m_config(lua_State *L)
+{
+    l_sim *s = check_plant(L, 1);
+    f16d_sim_config c;
+    f16d_sim_config_get(s->sim, &c);
+    lua_createtable(L, 0, 7);
+    set_num(L, "dt", c.dt_s);
+    lua_pushstring(L, integrators[c.integrator & 1]);
+    lua_setfield(L, -2, "integrator");
+    lua_pushstring(L, layouts[c.controls_layout & 1]);
+    lua_setfield(L, -2, "controls");
+    lua_pushstring(L, physics_names[c.physics & 1]);
+    lua_setfield(L, -2, "physics");
+    lua_pushstring(L, refgeoms[c.reference_geometry & 1]);
+    lua_setfield(L, -2, "reference_geometry");
+    lua_pushboolean(L, c.constant_airspeed);
+    lua_setfield(L, -2, "constant_airspeed");
+    set_num(L, "xcg", c.xcg);
+    return 1;
+}
+
+static int m_close(lua_State *L)
+{
+    l_sim *s = (l_sim *)luaL_checkudata(L, 1, L_SIM_MT);
+    release(L, s);
+    return 0;
+}
+
+int l_sim_register(lua_State *L)
+{
+    static const luaL_Reg meta[] = {{"__gc", m_gc}, {"__close", m_close},
+                                    {"__tostring", m_tostring}, {NULL, NULL}};
+    static const luaL_Reg methods[] = {{"trim", m_trim},     {"set_state", m_set_state},
+                                       {"set_controls", m_set_controls},
+                                       {"reset", m_reset},   {"step", m_step},
+                                       {"config", m_config}, {"close", m_close},
+                                       {NULL, NULL}};
+    luaL_newmetatable(L, L_SIM_MT);
+    luaL_setfuncs(L, meta, 0);
+    lua_newtable(L); /* methods */
+    luaL_setfuncs(L, methods, 0);
+    l_event_methods(L);
+    l_props_methods(L);
+    l_callbacks_methods(L);
+    l_run_methods(L);
+    lua_pushcclosure(L, m_index, 1);
+    lua_setfield(L, -2, "__index");
+    lua_pushliteral(L, "f16damage.sim");
+    lua_setfield(L, -2, "__name");
+    lua_pop(L, 1);
+    lua_pushcfunction(L, l_sim_new);
+    return 1;
+}

@@ -1,0 +1,154 @@
+/*
+ * module.c — luaopen_f16damage: the module table shared by the embedded
+ * engine and a stock lua5.4 (require "f16damage"). It holds the sim
+ * constructor, the event constructors, presets(), version, param() and
+ * seed(); it registers the pure-Lua modules compiled into the library
+ * (the .lua files of lua/f16damage, see src/embedded.h) in package.preload, and, when
+ * an init.lua is embedded, returns what init.lua makes of the C table.
+ */
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "embedded.h"
+#include "l_internal.h"
+
+int l_interrupted(lua_State *L)
+{
+    int on = 0;
+    if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_ENGINE) == LUA_TLIGHTUSERDATA) {
+        const volatile sig_atomic_t *flag = (const volatile sig_atomic_t *)lua_touserdata(L, -1);
+        on = flag && *flag;
+    }
+    lua_pop(L, 1);
+    return on;
+}
+
+/* ---------------------------------------------------------- embedded Lua */
+static int load_embedded(lua_State *L)
+{
+    const f16d_embedded_lua_module *m =
+        (const f16d_embedded_lua_module *)lua_touserdata(L, lua_upvalueindex(1));
+    char chunk[160];
+    snprintf(chunk, sizeof chunk, "@f16damage/%s", m->filename);
+    if (luaL_loadbufferx(L, m->source, m->length, chunk, "t") != LUA_OK)
+        return lua_error(L);
+    lua_pushstring(L, m->module);
+    lua_call(L, 1, 1);
+    return 1;
+}
+
+void l_preload_embedded(lua_State *L)
+{
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_PRELOAD_TABLE);
+    for (size_t i = 0; i < f16d_embedded_lua_count; i++) {
+        const f16d_embedded_lua_module *m = &f16d_embedded_lua[i];
+        if (strcmp(m->module, "f16damage") == 0)
+            continue; /* init.lua is run by luaopen_f16damage itself */
+        lua_pushlightuserdata(L, (void *)(uintptr_t)m);
+        lua_pushcclosure(L, load_embedded, 1);
+        lua_setfield(L, -2, m->module);
+    }
+    lua_pop(L, 1);
+}
+
+/* ---------------------------------------------------------- functions */
+/* f16damage.param(name[, default]): a --set value, converted to the type
+ * of the default when it is a number or a boolean. */
+static int l_param(lua_State *L)
+{
+    luaL_checkstring(L, 1);
+    lua_settop(L, 2);
+    if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_PARAMS) != LUA_TTABLE) {
+        lua_pushvalue(L, 2);
+        return 1;
+    }
+    lua_pushvalue(L, 1);
+    if (lua_rawget(L, -2) == LUA_TNIL) {
+        lua_pushvalue(L, 2);
+        return 1;
+    }
+    if (lua_type(L, 2) == LUA_TNUMBER && lua_type(L, -1) != LUA_TNUMBER)
+        return luaL_error(L, "parameter '%s': number expected, got '%s'", lua_tostring(L, 1),
+                          luaL_tolstring(L, -1, NULL));
+    if (lua_type(L, 2) == LUA_TBOOLEAN && lua_type(L, -1) != LUA_TBOOLEAN)
+        return luaL_error(L, "parameter '%s': true or false expected", lua_tostring(L, 1));
+    return 1;
+}
+
+static int l_seed(lua_State *L)
+{
+    lua_getfield(L, LUA_REGISTRYINDEX, L_REG_SEED);
+    if (!lua_isinteger(L, -1))
+        lua_pushinteger(L, 1);
+    return 1;
+}
+
+/* f16damage._context(): what the engine asked for (seed, until override,
+ * output paths); used by the scenario runner in scenario.lua. */
+static int l_context(lua_State *L)
+{
+    lua_createtable(L, 0, 4);
+    l_seed(L);
+    lua_setfield(L, -3, "seed");
+    lua_pop(L, 1);
+    static const char *const keys[] = {"until_s", "csv", "json", NULL};
+    for (int i = 0; keys[i]; i++) {
+        lua_pushfstring(L, "f16damage.ctx.%s", keys[i]);
+        lua_rawget(L, LUA_REGISTRYINDEX);
+        lua_setfield(L, -2, keys[i]);
+    }
+    lua_pushboolean(L, l_sim_healthy_run(L));
+    lua_setfield(L, -2, "healthy");
+    return 1;
+}
+
+/* f16damage._set_healthy(on): the healthy comparison run ignores damage. */
+static int l_set_healthy(lua_State *L)
+{
+    lua_pushboolean(L, lua_toboolean(L, 1));
+    lua_setfield(L, LUA_REGISTRYINDEX, L_REG_HEALTHY);
+    return 0;
+}
+
+static int l_strerror(lua_State *L)
+{
+    lua_Integer c = luaL_checkinteger(L, 1);
+    lua_pushstring(L, f16d_strerror((f16d_status)c));
+    return 1;
+}
+
+int luaopen_f16damage(lua_State *L)
+{
+    static const luaL_Reg fns[] = {{"param", l_param},       {"seed", l_seed},
+                                   {"_context", l_context},  {"_set_healthy", l_set_healthy},
+                                   {"strerror", l_strerror}, {NULL, NULL}};
+    l_props_register(L);
+    lua_createtable(L, 0, 16);
+    int mod = lua_gettop(L);
+    luaL_setfuncs(L, fns, 0);
+    l_sim_register(L);
+    lua_setfield(L, mod, "sim");
+    l_event_register(L, mod);
+    lua_pushstring(L, f16d_version());
+    lua_setfield(L, mod, "version");
+    lua_pushliteral(L, "f16damage " F16D_VERSION_STRING " (" LUA_RELEASE ")");
+    lua_setfield(L, mod, "_VERSION");
+    l_preload_embedded(L);
+    for (size_t i = 0; i < f16d_embedded_lua_count; i++) {
+        const f16d_embedded_lua_module *m = &f16d_embedded_lua[i];
+        if (strcmp(m->module, "f16damage") != 0)
+            continue;
+        if (luaL_loadbufferx(L, m->source, m->length, "@f16damage/init.lua", "t") != LUA_OK)
+            return lua_error(L);
+        lua_pushvalue(L, mod);
+        lua_call(L, 1, 1);
+        if (lua_istable(L, -1))
+            return 1;
+        lua_pop(L, 1);
+        break;
+    }
+    lua_settop(L, mod);
+    return 1;
+}
