@@ -60,7 +60,8 @@ typedef enum f16d_status {
     F16D_E_TRIM_NO_CONVERGENCE = 7, /* trim did not converge */
     F16D_E_TRIM_LIMIT = 8,  /* trim needs a control beyond its limit */
     F16D_E_CALLBACK = 9,    /* a user callback reported an error */
-    F16D_E_STATE = 10       /* operation not valid in the current state */
+    F16D_E_STATE = 10,      /* operation not valid in the current state */
+    F16D_E_ENVELOPE = 11    /* the state left the validity envelope (policy "stop") */
 } f16d_status;
 
 /** A static, one-line description of a status code. Never NULL. */
@@ -428,8 +429,43 @@ F16D_API f16d_status f16d_sim_set_control_vector(f16d_sim *sim, double throttle,
 F16D_API f16d_status f16d_sim_get_effective_controls(const f16d_sim *sim, f16d_controls *out);
 F16D_API double f16d_sim_time(const f16d_sim *sim);
 F16D_API uint64_t f16d_sim_step_count(const f16d_sim *sim);
-/** Sets time to 0 and the step count to 0 (state and damage untouched). */
+/** Sets time to 0, the step count to 0 and clears the envelope warnings
+ *  (state and damage untouched). */
 F16D_API void f16d_sim_reset_time(f16d_sim *sim);
+
+/* --- validity envelope --- */
+/** What a step does when the state leaves the model's validity envelope. */
+typedef enum f16d_envelope_policy {
+    F16D_ENVELOPE_WARN = 0,   /* warn once per quantity (callback), go on (default) */
+    F16D_ENVELOPE_STOP = 1,   /* stop with F16D_E_ENVELOPE, keeping the last state inside */
+    F16D_ENVELOPE_IGNORE = 2  /* no check */
+} f16d_envelope_policy;
+
+/** Quantities of the envelope (bits of f16d_sim_envelope_violations). */
+enum {
+    F16D_ENV_ALPHA = 1u << 0,
+    F16D_ENV_BETA = 1u << 1,
+    F16D_ENV_AIRSPEED = 1u << 2,
+    F16D_ENV_ALTITUDE = 1u << 3
+};
+
+typedef struct f16d_envelope {
+    double alpha_min_rad, alpha_max_rad; /* default -10 deg .. 45 deg (the tables' range) */
+    double beta_max_rad;                 /* |beta| <= 30 deg */
+    double airspeed_min_mps;             /* default 30 m/s */
+    double altitude_min_m;               /* default 0 (the ground) */
+    f16d_envelope_policy policy;
+} f16d_envelope;
+
+/** Receives warnings (one line, no newline); the library never prints. */
+typedef void (*f16d_warning_callback)(void *user, const char *message);
+
+F16D_API void f16d_envelope_default(f16d_envelope *env);
+F16D_API f16d_status f16d_sim_set_envelope(f16d_sim *sim, const f16d_envelope *env);
+F16D_API f16d_status f16d_sim_get_envelope(const f16d_sim *sim, f16d_envelope *out);
+/** Bits of the quantities that have left the envelope since the last reset. */
+F16D_API unsigned f16d_sim_envelope_violations(const f16d_sim *sim);
+F16D_API void f16d_sim_set_warning_callback(f16d_sim *sim, f16d_warning_callback cb, void *user);
 
 /* --- stepping --- */
 /** n steps of dt: update damage for (t, t+dt], map controls, integrate. */

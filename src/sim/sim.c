@@ -15,6 +15,7 @@
 
 #include "f16damage.h"
 #include "model/units.h"
+#include "sim/envelope.h"
 #include "sim/sim_internal.h"
 #include "sim/state_convert.h"
 
@@ -183,6 +184,7 @@ f16d_status f16d_sim_new(f16d_sim **out, const f16d_sim_config *cfg_in)
     f16d_plant_init(&sim->plant, cfg.xcg);
     sim->plant.constant_airspeed = cfg.constant_airspeed;
     sim->effects_version = sim->healthy.version;
+    f16d_envelope_default(&sim->envelope);
     default_state(sim);
     *out = sim;
     return F16D_OK;
@@ -421,6 +423,7 @@ void f16d_sim_reset_time(f16d_sim *sim)
         return;
     sim->steps = 0;
     sim->t_origin_s = 0.0;
+    sim->envelope_violations = 0;
 }
 
 /* ------------------------------------------------------------------ */
@@ -481,6 +484,11 @@ static f16d_status step_once(f16d_sim *sim)
         return f16d_sim_fail(sim, F16D_E_DIVERGED,
                              "state '%s' became non-finite in the step from t = %.6g s to %.6g s",
                              f16d_state_key(bad), t_prev, t_curr);
+    }
+    st = f16d_envelope_check(sim, sim->x, t_curr);
+    if (st != F16D_OK) {
+        memcpy(sim->x, x_prev, sizeof x_prev); /* keep the last state inside */
+        return st;
     }
     sim->steps++;
     return F16D_OK;

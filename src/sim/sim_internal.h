@@ -27,6 +27,11 @@ struct f16d_sim {
     double u_cmd[U_COUNT];     /* commands (internal layout, split-stab) */
     double u_eff[U_COUNT];     /* effective commands of the last step */
 
+    f16d_envelope envelope;
+    unsigned envelope_violations; /* quantities already warned about */
+    f16d_warning_callback warn_cb;
+    void *warn_user;
+
     uint64_t steps;            /* steps taken since the time origin */
     double t_origin_s;         /* time at steps == 0 */
     double work[F16D_STEPPER_MAX_WORK * X_COUNT];

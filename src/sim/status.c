@@ -22,6 +22,7 @@ const char *f16d_strerror(f16d_status status)
     case F16D_E_TRIM_LIMIT: return "trim needs a control beyond its limit";
     case F16D_E_CALLBACK: return "a callback reported an error";
     case F16D_E_STATE: return "operation not valid in the current state";
+    case F16D_E_ENVELOPE: return "state left the model's validity envelope";
     }
     return "unknown status code";
 }

@@ -260,6 +260,76 @@ static void constant_airspeed_should_hold_vt(void **state)
     f16d_sim_free(sim);
 }
 
+static void count_warning(void *user, const char *msg)
+{
+    int *n = user;
+    (*n)++;
+    print_message("warning: %s\n", msg);
+}
+
+/* Diving into the ground with policy "warn": one warning for altitude,
+ * however many steps stay below; with "stop": F16D_E_ENVELOPE and the
+ * last state inside is kept. */
+static void envelope_should_warn_once_or_stop(void **state)
+{
+    (void)state;
+    for (int policy = 0; policy < 2; policy++) {
+        f16d_sim *sim = new_sim();
+        f16d_envelope env;
+        f16d_envelope_default(&env);
+        env.policy = policy ? F16D_ENVELOPE_STOP : F16D_ENVELOPE_WARN;
+        assert_int_equal(f16d_sim_set_envelope(sim, &env), F16D_OK);
+        int warnings = 0;
+        f16d_sim_set_warning_callback(sim, count_warning, &warnings);
+        f16d_state s;
+        f16d_sim_get_state(sim, &s);
+        s.altitude_m = 5.0;
+        s.theta_rad = -0.3; /* nose down at 150 m/s: ground in ~0.1 s */
+        assert_int_equal(f16d_sim_set_state(sim, &s), F16D_OK);
+        f16d_status st = f16d_sim_step(sim, 100);
+        f16d_sim_get_state(sim, &s);
+        if (policy == 0) {
+            assert_int_equal(st, F16D_OK);
+            assert_int_equal(warnings, 1);
+            assert_true(s.altitude_m < 0.0);
+        } else {
+            assert_int_equal(st, F16D_E_ENVELOPE);
+            assert_non_null(strstr(f16d_sim_errmsg(sim), "altitude"));
+            assert_true(s.altitude_m >= 0.0);
+            assert_int_equal(warnings, 0);
+        }
+        assert_true(f16d_sim_envelope_violations(sim) & F16D_ENV_ALTITUDE);
+        f16d_sim_free(sim);
+    }
+    f16d_sim *sim = new_sim();
+    f16d_envelope env;
+    f16d_envelope_default(&env);
+    env.alpha_min_rad = 1.0;
+    env.alpha_max_rad = 0.0;
+    assert_int_equal(f16d_sim_set_envelope(sim, &env), F16D_E_INVALID_ARG);
+    f16d_sim_free(sim);
+}
+
+/* A state that becomes non-finite stops the step; the last finite state
+ * and the time of the last good step are kept, and the message names it. */
+static void divergence_should_stop_at_the_step(void **state)
+{
+    (void)state;
+    f16d_sim *sim = new_sim();
+    f16d_state s;
+    f16d_sim_get_state(sim, &s);
+    s.airspeed_mps = 1e-320; /* 0.5/Vt overflows in the damping terms */
+    s.r_rps = 0.1;
+    assert_int_equal(f16d_sim_set_state(sim, &s), F16D_OK);
+    assert_int_equal(f16d_sim_step(sim, 10), F16D_E_DIVERGED);
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "non-finite"));
+    assert_int_equal((int)f16d_sim_step_count(sim), 0);
+    f16d_state after;
+    f16d_sim_get_state(sim, &after);
+    assert_memory_equal(&s, &after, sizeof s);
+    f16d_sim_free(sim);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -273,6 +343,8 @@ int main(void)
         cmocka_unit_test(bad_arguments_should_return_errors),
         cmocka_unit_test(legacy_vector_should_drive_both_stab_halves),
         cmocka_unit_test(constant_airspeed_should_hold_vt),
+        cmocka_unit_test(envelope_should_warn_once_or_stop),
+        cmocka_unit_test(divergence_should_stop_at_the_step),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

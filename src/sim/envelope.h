@@ -1,0 +1,13 @@
+/*
+ * envelope.h — the validity-envelope check the driver runs after each step.
+ */
+#ifndef F16D_ENVELOPE_H
+#define F16D_ENVELOPE_H
+
+#include "f16damage.h"
+
+/* Checks the new state x_new (internal units) at time t_new by the sim's
+ * policy: F16D_OK (possibly after a warning) or F16D_E_ENVELOPE. */
+f16d_status f16d_envelope_check(f16d_sim *sim, const double *x_new, double t_new);
+
+#endif
