@@ -117,7 +117,7 @@ int cli_eval(int argc, char **argv)
         return CLI_USAGE;
     }
     const char *end = NULL;
-    cJSON *root = cJSON_ParseWithLengthOpts(text, len, &end, 1);
+    cJSON *root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1); /* +1: the NUL, see cJSON */
     if (!root) {
         int line, col;
         size_t off = end ? (size_t)(end - text) : 0;

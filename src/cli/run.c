@@ -1,0 +1,286 @@
+/*
+ * run.c — `f16damage run FILE.lua`: runs one scenario with the command
+ * line's seed, dt, end time and --set parameters, has the engine write the
+ * CSV time history and JSON summary into the output folder, then adds the
+ * SVG plot and prints a short summary (events, final state, extremes,
+ * expectations, wall time, real-time factor). Ctrl-C interrupts the run at
+ * the next step boundary; the engine leaves "*.incomplete" files, never a
+ * complete-looking one, and we say where the run stopped.
+ * `f16damage` alone runs scenarios/default.lua the same way.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli/cli.h"
+#include "cli/options.h"
+#include "cli/run_output.h"
+#include "cli/scenario_adapter.h"
+#include "io/atomic_file.h"
+
+#define DEFAULT_SCENARIO "scenarios/default.lua"
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* "dir/name.lua" -> "name" (caller frees). */
+static char *stem_of(const char *path)
+{
+    const char *b = strrchr(path, '/');
+    b = b ? b + 1 : path;
+    size_t n = strlen(b);
+    if (n > 4 && strcmp(b + n - 4, ".lua") == 0)
+        n -= 4;
+    char *s = malloc(n + 1);
+    if (s) {
+        memcpy(s, b, n);
+        s[n] = '\0';
+    }
+    return s;
+}
+
+static char *join(const char *dir, const char *stem, const char *ext)
+{
+    size_t n = strlen(dir) + strlen(stem) + strlen(ext) + 2;
+    char *p = malloc(n);
+    if (p)
+        snprintf(p, n, "%s/%s%s", dir, stem, ext);
+    return p;
+}
+
+/* Last time value of a (possibly incomplete) CSV log, for "stopped at". */
+static int last_logged_time(const char *path, double *t)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        return -1;
+    char line[4096], last[4096] = "";
+    int rows = 0;
+    while (fgets(line, sizeof line, fp))
+        if (rows++ > 0)
+            memcpy(last, line, sizeof last);
+    fclose(fp);
+    char *end;
+    *t = strtod(last, &end);
+    return end == last ? -1 : 0;
+}
+
+typedef struct run_args {
+    const char *out_dir;
+    double until_s, dt_s;
+    uint64_t seed;
+    int seed_given, quiet, no_plot;
+    cli_list sets;
+} run_args;
+
+static int run_file(const char *cmdname, const char *path, run_args *a)
+{
+    struct stat sb;
+    if (stat(path, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+        cli_error(cmdname, "%s: %s", path, stat(path, &sb) != 0 ? strerror(errno)
+                                                                  : "not a regular file");
+        return CLI_USAGE;
+    }
+    char *stem = stem_of(path);
+    char *dflt = NULL;
+    if (!a->out_dir) {
+        size_t n = strlen(stem) + 5;
+        dflt = malloc(n);
+        if (dflt)
+            snprintf(dflt, n, "out/%s", stem);
+    }
+    const char *dir = a->out_dir ? a->out_dir : dflt;
+    char err[600] = "";
+    char *csv = join(dir, stem, ".csv"), *json = join(dir, stem, ".json");
+    char *svg = join(dir, stem, ".svg");
+    int rc = CLI_OK;
+    if (!stem || !dir || !csv || !json || !svg) {
+        cli_error(cmdname, "out of memory");
+        rc = CLI_FAULT;
+        goto out;
+    }
+    if (f16d_mkdir_p(dir, err, sizeof err) != F16D_OK) {
+        cli_error(cmdname, "--out: %s", err);
+        rc = CLI_FAULT;
+        goto out;
+    }
+    /* Old outputs must not survive a failed run looking complete. */
+    unlink(svg);
+
+    scen_options opt = {a->seed, a->seed_given, a->dt_s, a->until_s, &a->sets,
+                        csv, json, 1};
+    scen_install_sigint();
+    double t0 = now_s();
+    scen_outcome res;
+    scen_run_file(path, &opt, &res);
+    double wall = now_s() - t0;
+    signal(SIGINT, SIG_DFL);
+
+    switch (res.kind) {
+    case SCEN_OK:
+        break;
+    case SCEN_INTERRUPTED: {
+        char inc[1100];
+        double t;
+        snprintf(inc, sizeof inc, "%s.incomplete", csv);
+        if (last_logged_time(inc, &t) == 0 || last_logged_time(csv, &t) == 0)
+            cli_error(cmdname, "%s: interrupted; stopped at t = %.4g s (last logged step); "
+                      "outputs left as *.incomplete", path, t);
+        else
+            cli_error(cmdname, "%s: interrupted before the first logged step", path);
+        rc = CLI_FAULT;
+        break;
+    }
+    case SCEN_NOT_SCENARIO:
+        if (!a->quiet)
+            printf("%s: ran as a script (it returns no scenario table); wall time %.3f s\n",
+                   path, wall);
+        goto out_res;
+    case SCEN_BAD_OPTION:
+    case SCEN_LOAD_ERROR:
+        cli_error(cmdname, "%s", res.error);
+        rc = CLI_USAGE;
+        break;
+    default:
+        cli_error(cmdname, "%s: %s: %s", path, scen_kind_name(res.kind), res.error);
+        rc = CLI_FAULT;
+        break;
+    }
+    if (rc != CLI_OK)
+        goto out_res;
+
+    size_t slen = 0;
+    char rerr[600] = "";
+    char *summary = access(json, F_OK) == 0 ? cli_read_file(json, &slen, rerr, sizeof rerr) : NULL;
+    run_log log;
+    int have_log = access(csv, F_OK) == 0 && run_log_read(csv, &log, err, sizeof err) == 0;
+    if (access(csv, F_OK) == 0 && !have_log) {
+        cli_error(cmdname, "%s", err);
+        rc = CLI_FAULT;
+    }
+    if (have_log && !a->no_plot) {
+        char title[300];
+        snprintf(title, sizeof title, "%s%s%s", res.name[0] ? res.name : stem,
+                 a->seed_given ? " — seed " : "", "");
+        if (run_write_plot(svg, title, &log, summary, err, sizeof err) != 0) {
+            cli_error(cmdname, "plot: %s", err);
+            rc = CLI_FAULT;
+        }
+    }
+    if (!a->quiet) {
+        printf("scenario %s (%s)\n", res.name[0] ? res.name : stem, path);
+        run_print_summary(summary, have_log ? &log : NULL);
+        if (res.n_expects > 0) {
+            printf("expectations: %zu of %zu passed\n", res.n_expects - res.n_failed,
+                   res.n_expects);
+            for (size_t i = 0; i < res.n_expects; i++)
+                printf("  %s %s%s%s\n", res.expects[i].passed ? "ok    " : "FAILED",
+                       res.expects[i].name, res.expects[i].message[0] ? ": " : "",
+                       res.expects[i].message);
+        }
+        double t_sim = 0;
+        if (have_log && log.n_rows > 0) {
+            long tc = run_log_column(&log, "sim/time-sec");
+            if (tc >= 0)
+                t_sim = log.rows[(log.n_rows - 1) * log.n_columns + (size_t)tc] -
+                        log.rows[(size_t)tc];
+        }
+        printf("wall time %.3f s", wall);
+        if (t_sim > 0 && wall > 0)
+            printf(", simulated %.3f s, real-time factor %.1f", t_sim, t_sim / wall);
+        printf("\n");
+        if (have_log || summary)
+            printf("outputs: %s%s%s%s%s\n", have_log ? csv : "", summary ? " " : "",
+                   summary ? json : "", have_log && !a->no_plot ? " " : "",
+                   have_log && !a->no_plot ? svg : "");
+        else
+            printf("outputs: none (the scenario logged nothing)\n");
+    }
+    if (rc == CLI_OK && res.n_failed > 0)
+        rc = CLI_FAILED;
+    if (have_log)
+        run_log_free(&log);
+    free(summary);
+out_res:
+    scen_outcome_free(&res);
+out:
+    free(stem);
+    free(dflt);
+    free(csv);
+    free(json);
+    free(svg);
+    return rc;
+}
+
+static int run_main(int argc, char **argv, int default_scenario)
+{
+    run_args a;
+    memset(&a, 0, sizeof a);
+    const cli_opt opts[] = {
+        {"--out", CLI_OPT_STRING, "DIR", "output folder (default: out/<scenario name>)",
+         &a.out_dir, NULL},
+        {"--until", CLI_OPT_NUMBER, "S", "end time in seconds (default: the scenario's)",
+         &a.until_s, NULL},
+        {"--dt", CLI_OPT_NUMBER, "S", "integration step in seconds (default: the scenario's)",
+         &a.dt_s, NULL},
+        {"--seed", CLI_OPT_UINT, "S", "seed of random profiles (default 1)", &a.seed,
+         &a.seed_given},
+        {"--set", CLI_OPT_LIST, "NAME=VALUE", "scenario parameter (repeatable)", &a.sets, NULL},
+        {"--quiet", CLI_OPT_FLAG, NULL, "print only errors", &a.quiet, NULL},
+        {"--no-plot", CLI_OPT_FLAG, NULL, "do not write the SVG plot", &a.no_plot, NULL},
+        {NULL, 0, NULL, NULL, NULL, NULL}};
+    const cli_command cmd = {
+        "run", "FILE.lua [options]",
+        "Runs a scenario, prints a summary (events with times, final state, extremes,\n"
+        "expectations, wall time, real-time factor) and writes NAME.csv (time history),\n"
+        "NAME.json (summary) and NAME.svg (plot) into the output folder.",
+        "Outputs are written atomically; Ctrl-C stops at the next step boundary, leaves\n"
+        "*.incomplete files and prints the time reached. Exit status: 0 ok, 1 an\n"
+        "expectation failed, 2 bad usage or the file cannot be loaded, 3 runtime error.\n",
+        opts, default_scenario ? 0 : 1, 1};
+    char **pos = NULL;
+    size_t npos = 0;
+    int rc = cli_parse(&cmd, argc, argv, &pos, &npos);
+    if (rc != CLI_PARSE_OK) {
+        cli_list_free(&a.sets);
+        return rc == CLI_PARSE_HELP ? CLI_OK : rc;
+    }
+    if (a.until_s < 0 || a.dt_s < 0) {
+        cli_error("run", "--until and --dt must be positive");
+        free(pos);
+        cli_list_free(&a.sets);
+        return CLI_USAGE;
+    }
+    const char *path = npos ? pos[0] : DEFAULT_SCENARIO;
+    if (!npos && access(path, R_OK) != 0) {
+        cli_error(NULL, "no default scenario: %s not found here (run from the source tree, "
+                  "or 'f16damage run FILE.lua'; see 'f16damage --help')", path);
+        free(pos);
+        cli_list_free(&a.sets);
+        return CLI_USAGE;
+    }
+    rc = run_file("run", path, &a);
+    free(pos);
+    cli_list_free(&a.sets);
+    return rc;
+}
+
+int cli_run(int argc, char **argv)
+{
+    return run_main(argc, argv, 0);
+}
+
+int cli_run_default(void)
+{
+    char *argv[] = {(char *)"run", NULL};
+    return run_main(1, argv, 1);
+}

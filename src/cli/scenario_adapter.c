@@ -1,0 +1,183 @@
+/*
+ * scenario_adapter.c — runs one scenario file through the embedded Lua
+ * engine for `run` and `test` (see scenario_adapter.h).
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "cli/scenario_adapter.h"
+
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+
+f16d_lua *volatile scen_current_engine = NULL;
+static volatile sig_atomic_t got_sigint = 0;
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s ? s : "") + 1;
+    char *p = malloc(n);
+    if (p)
+        memcpy(p, s ? s : "", n);
+    return p;
+}
+
+const char *scen_kind_name(scen_kind k)
+{
+    switch (k) {
+    case SCEN_OK: return "ok";
+    case SCEN_BAD_OPTION: return "bad_option";
+    case SCEN_LOAD_ERROR: return "load_error";
+    case SCEN_NOT_SCENARIO: return "not_a_scenario";
+    case SCEN_RUNTIME_ERROR: return "runtime_error";
+    case SCEN_BUDGET: return "budget";
+    case SCEN_INTERRUPTED: return "interrupted";
+    case SCEN_FAULT: return "fault";
+    }
+    return "unknown";
+}
+
+int scen_apply_sets(f16d_lua *eng, const cli_list *sets, const char **bad)
+{
+    if (!sets)
+        return 0;
+    for (size_t i = 0; i < sets->n; i++) {
+        const char *item = sets->items[i];
+        const char *eq = strchr(item, '=');
+        if (!eq || eq == item) {
+            *bad = item;
+            return -1;
+        }
+        char name[128];
+        size_t n = (size_t)(eq - item);
+        if (n >= sizeof name) {
+            *bad = item;
+            return -1;
+        }
+        memcpy(name, item, n);
+        name[n] = '\0';
+        if (f16d_lua_set_param(eng, name, eq + 1) != F16D_OK) {
+            *bad = item;
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* The engine reports budget, memory and interrupt through the message of
+ * an F16D_E_CALLBACK; classify by the words it uses. */
+static scen_kind classify(f16d_status st, const char *msg)
+{
+    if (st == F16D_E_PARSE || st == F16D_E_IO)
+        return SCEN_LOAD_ERROR;
+    if (got_sigint || (msg && strstr(msg, "interrupted")))
+        return SCEN_INTERRUPTED;
+    if (msg && (strstr(msg, "budget") || strstr(msg, "memory limit") ||
+                strstr(msg, "not enough memory")))
+        return SCEN_BUDGET;
+    return SCEN_RUNTIME_ERROR;
+}
+
+static void fail(scen_outcome *out, scen_kind kind, const char *msg)
+{
+    out->kind = kind;
+    free(out->error);
+    out->error = dup_str(msg);
+}
+
+void scen_run_file(const char *path, const scen_options *opt, scen_outcome *out)
+{
+    memset(out, 0, sizeof *out);
+    out->name = dup_str("");
+    f16d_lua_config cfg;
+    f16d_lua_config_default(&cfg);
+    if (opt->seed_given)
+        cfg.seed = opt->seed;
+    f16d_lua *eng = NULL;
+    f16d_status st = f16d_lua_new(&eng, &cfg);
+    if (st != F16D_OK) {
+        fail(out, SCEN_FAULT, f16d_strerror(st));
+        return;
+    }
+    const char *bad = NULL;
+    if (scen_apply_sets(eng, opt->sets, &bad) != 0) {
+        char msg[300];
+        snprintf(msg, sizeof msg, "--set '%s': expected name=value", bad);
+        fail(out, SCEN_BAD_OPTION, msg);
+        f16d_lua_free(eng);
+        return;
+    }
+    if ((opt->seed_given && f16d_lua_set_seed(eng, opt->seed) != F16D_OK) ||
+        (opt->dt_s > 0 && f16d_lua_set_dt(eng, opt->dt_s) != F16D_OK) ||
+        (opt->until_s > 0 && f16d_lua_set_until(eng, opt->until_s) != F16D_OK) ||
+        f16d_lua_set_outputs(eng, opt->csv_path, opt->json_path) != F16D_OK) {
+        fail(out, SCEN_BAD_OPTION, f16d_lua_errmsg(eng));
+        f16d_lua_free(eng);
+        return;
+    }
+    scen_current_engine = eng;
+    st = f16d_lua_load_file(eng, path);
+    if (st != F16D_OK) {
+        fail(out, classify(st, f16d_lua_errmsg(eng)), f16d_lua_errmsg(eng));
+    } else if (!f16d_lua_is_scenario(eng)) {
+        fail(out, SCEN_NOT_SCENARIO, "the file does not return a scenario table");
+    } else {
+        free(out->name);
+        out->name = dup_str(f16d_lua_scenario_name(eng));
+        st = f16d_lua_run_scenario(eng, opt->evaluate);
+        if (st != F16D_OK)
+            fail(out, classify(st, f16d_lua_errmsg(eng)), f16d_lua_errmsg(eng));
+        size_t n = f16d_lua_result_count(eng);
+        out->expects = n ? calloc(n, sizeof *out->expects) : NULL;
+        for (size_t i = 0; out->expects && i < n; i++) {
+            f16d_lua_result r;
+            if (f16d_lua_result_get(eng, i, &r) != F16D_OK)
+                continue;
+            out->expects[out->n_expects].name = dup_str(r.name);
+            out->expects[out->n_expects].passed = r.passed != 0;
+            out->expects[out->n_expects].message = dup_str(r.message);
+            if (!r.passed)
+                out->n_failed++;
+            out->n_expects++;
+        }
+    }
+    scen_current_engine = NULL;
+    f16d_lua_free(eng);
+}
+
+void scen_outcome_free(scen_outcome *out)
+{
+    if (!out)
+        return;
+    for (size_t i = 0; i < out->n_expects; i++) {
+        free(out->expects[i].name);
+        free(out->expects[i].message);
+    }
+    free(out->expects);
+    free(out->error);
+    free(out->name);
+    memset(out, 0, sizeof *out);
+}
+
+static void on_sigint(int sig)
+{
+    (void)sig;
+    got_sigint = 1;
+    f16d_lua *eng = scen_current_engine;
+    if (eng)
+        f16d_lua_interrupt(eng);
+    signal(SIGINT, SIG_DFL); /* a second Ctrl-C ends the process */
+}
+
+void scen_install_sigint(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+}
+
+int scen_interrupted(void)
+{
+    return got_sigint != 0;
+}

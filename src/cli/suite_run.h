@@ -1,0 +1,30 @@
+/*
+ * suite_run.h — the scheduler of `f16damage test`: given the sorted file
+ * list and the options, builds this shard's cases, runs them in forked
+ * workers and writes the reports (suite_run.c).
+ */
+#ifndef F16D_CLI_SUITE_RUN_H
+#define F16D_CLI_SUITE_RUN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct suite_plan {
+    const char *const *files; /* sorted, unique */
+    size_t n_files;
+    unsigned jobs;
+    double timeout_s;
+    uint64_t seed;
+    unsigned repeat;
+    unsigned shard_k, shard_n;
+    const char *junit_path, *json_path;
+    int tap, list_only;
+} suite_plan;
+
+/* Runs the plan; returns the exit code. */
+int suite_execute(const suite_plan *plan);
+
+/* The seed of repeat `repeat` (0: the base seed itself). */
+uint64_t suite_case_seed(uint64_t base, unsigned repeat);
+
+#endif
