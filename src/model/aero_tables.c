@@ -11,9 +11,8 @@
  *  - CZ(alpha = 5) = -0.416, CZ(alpha = 20) = -1.366;
  *  - damping: the printed values, including Cmq(alpha = -5) = -.540.
  *
- * Lookups follow the book's scheme: a breakpoint index from the scaled
- * argument, clamped one cell inside the grid so that values beyond it are
- * extrapolated linearly, then linear interpolation with |fraction|.
+ * Lookups follow the book's interpolation: linear in the cell of the scaled
+ * argument, extrapolated linearly from the edge cell beyond the grid.
  * Uniform grids: the index is a multiplication, never a search.
  */
 #include "model/aero_tables.h"
@@ -21,26 +20,32 @@
 #include <math.h>
 
 /* ------------------------------------------------------------------ */
-/* Breakpoint index (the book's K, L, DA)                              */
+/* Breakpoint index                                                    */
 /* ------------------------------------------------------------------ */
+/*
+ * The book computes K = INT(S) clamped to one cell inside the grid, L =
+ * K + sign(DA), and interpolates with |DA|. That is linear interpolation in
+ * the cell containing S, and linear extrapolation from the edge cell
+ * beyond the grid; here the same cell is found branch-free as the floor of
+ * S clamped to [lo, hi - 1], so the cost does not depend on the flight
+ * condition (no mispredicted branches when alpha or beta wander across
+ * breakpoints). The two forms agree to rounding.
+ */
 typedef struct {
-    int k, l;   /* offsets from the grid's lowest breakpoint */
-    double d;   /* |fractional distance| from k towards l */
+    int k;    /* cell: breakpoints k and k + 1, as offsets from the first */
+    double d; /* fraction from breakpoint k (outside [0, 1) beyond the grid) */
 } cell;
 
 /* s: argument in breakpoint units; lo/hi: first and last breakpoint. */
 static inline cell locate(double s, int lo, int hi)
 {
-    int k = (int)s; /* Fortran INT: truncation towards zero */
-    if (k <= lo)
-        k = lo + 1;
-    if (k >= hi)
-        k = hi - 1;
-    double da = s - (double)k;
-    cell c;
-    c.k = k - lo;
-    c.l = c.k + (da >= 0.0 ? 1 : -1);
-    c.d = fabs(da);
+    /* fmax/fmin also turn NaN into a finite bound, so the cast is defined */
+    const double span = 1.0e6;
+    s = fmin(fmax(s, (double)lo - span), (double)hi + span);
+    int k = (int)(s - (double)lo + span) - (int)span; /* floor(s) - lo */
+    k = k < 0 ? 0 : k;
+    k = k > hi - lo - 1 ? hi - lo - 1 : k;
+    cell c = {k, s - (double)(k + lo)};
     return c;
 }
 
@@ -53,14 +58,14 @@ static inline cell alpha_cell(double alpha_deg)
 
 static inline double lerp1(const double *t, cell a)
 {
-    return t[a.k] + a.d * (t[a.l] - t[a.k]);
+    return t[a.k] + a.d * (t[a.k + 1] - t[a.k]);
 }
 
 /* Two-way interpolation over rows (second argument) of NA columns (alpha). */
 static inline double lerp2(const double (*t)[NA], cell a, cell r)
 {
-    double v = t[r.k][a.k] + a.d * (t[r.k][a.l] - t[r.k][a.k]);
-    double w = t[r.l][a.k] + a.d * (t[r.l][a.l] - t[r.l][a.k]);
+    double v = lerp1(t[r.k], a);
+    double w = lerp1(t[r.k + 1], a);
     return v + (w - v) * r.d;
 }
 
