@@ -1,0 +1,40 @@
+-- The scenario runner and every expectation kind, passing and failing.
+local f16 = require "f16damage"
+local H = require "t_helper"
+local X = f16.expect
+
+local scn = f16.scenario {
+  name = "runner test",
+  until_s = 14,
+  setup = function(ctx)
+    local sim = f16.sim {}
+    sim:trim { altitude_m = 3000, airspeed_mps = 150 }
+    sim:preset "WING_STRIKE_LEFT_TIP"
+    return sim
+  end,
+  expect = {
+    X.at("level before the strike", 9, { "velocities/p-rad_sec", "abs<", 1e-9 }),
+    X.within("wings level before the strike", 0, 9.99, { "attitude/phi-rad", "abs<", 1e-9 }),
+    X.eventually("rolls after", { "velocities/p-rad_sec", "abs>", 0.1 }, 10, 14),
+    X.always("airspeed sane", function(s) return s["velocities/vt-mps"] > 100 end),
+    X.final("ends rolled", { "attitude/phi-rad", "abs>", 0.3 }),
+    X.summary("one event at 10 s", function(sum) return #sum.events == 1 and math.abs(sum.events[1].fired_at - 10) < 1e-9 end),
+    X.bit_identical_until("healthy until the strike", 10),
+    X.at("this one fails", 12, { "velocities/p-rad_sec", "abs<", 1e-9 }),
+    X.at("unrecorded path fails cleanly", 1, function(s) return s["forces/fbx-N"] > 0 end),
+  },
+}
+local res = f16.run_scenario(scn)
+H.eq(#res, 9, "nine results")
+for i = 1, 7 do H.ok(res[i].passed, res[i].name .. ": " .. res[i].message) end
+H.ok(not res[8].passed, "failing expectation reported")
+H.ok(res[8].message:find("want abs<", 1, true), res[8].message)
+H.ok(not res[9].passed and res[9].message:find("not recorded", 1, true), res[9].message)
+
+H.raises(f16.scenario, "'setup'", { name = "x" })
+H.raises(f16.scenario, "unknown field 'expekt'", { name = "x", setup = print, expekt = {} })
+H.raises(f16.scenario, "expect[1] is not an expectation", { name = "x", setup = print, expect = { 5 } })
+H.raises(X.at, "predicate must be a function", "n", 1, { "p", "<<", 1 })
+local bad = f16.scenario { name = "bad setup", setup = function() return 1 end }
+H.raises(f16.run_scenario, "setup must return a sim", bad)
+print("test_scenario ok")

@@ -1,0 +1,57 @@
+# Lua-level tests: every tests/lua/test_*.lua runs in the embedded sandboxed
+# engine through run_lua_test; every scenarios/*.lua is run with its
+# expectations; a stock lua5.4 loads the module with require "f16damage".
+add_executable(run_lua_test ${CMAKE_CURRENT_LIST_DIR}/run_lua_test.c)
+target_link_libraries(run_lua_test PRIVATE f16damage_static m)
+f16d_warnings(run_lua_test)
+
+set(F16D_LUA_TEST_WORKDIR ${PROJECT_BINARY_DIR}/lua_test_work)
+file(MAKE_DIRECTORY ${F16D_LUA_TEST_WORKDIR})
+
+file(GLOB F16D_LUA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/test_*.lua)
+foreach(t ${F16D_LUA_TESTS})
+  get_filename_component(name ${t} NAME_WE)
+  set(flags "")
+  if(name MATCHES "^test_io_")
+    set(flags --no-sandbox) # these tests read back the files a run wrote
+  endif()
+  add_test(NAME lua_${name} COMMAND run_lua_test ${flags} ${t}
+           WORKING_DIRECTORY ${F16D_LUA_TEST_WORKDIR})
+  set_tests_properties(lua_${name} PROPERTIES TIMEOUT 300)
+endforeach()
+
+# Budget and memory limits with small configured values (the defaults are large).
+# Each must fail with its own message, even though the scripts try to
+# catch the error with pcall.
+function(f16d_lua_must_fail file opt val text)
+  add_test(NAME lua_budget_${file}
+           COMMAND run_lua_test ${opt} ${val} --expect-error "${text}"
+                   ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/budget/${file}.lua)
+  set_tests_properties(lua_budget_${file} PROPERTIES TIMEOUT 120)
+endfunction()
+f16d_lua_must_fail(infinite_loop --instructions 5000000 "instruction budget exceeded")
+f16d_lua_must_fail(memory_bomb --memory 8000000 "memory limit exceeded")
+f16d_lua_must_fail(callback_loop --instructions 50000000 "instruction budget exceeded")
+f16d_lua_must_fail(runtime_error --seed 1 "runtime_error.lua:6: boom in on_step")
+
+file(GLOB F16D_LUA_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.lua)
+foreach(s ${F16D_LUA_SCENARIOS})
+  get_filename_component(name ${s} NAME_WE)
+  add_test(NAME lua_scenario_${name} COMMAND run_lua_test --scenario ${s}
+           WORKING_DIRECTORY ${F16D_LUA_TEST_WORKDIR})
+  set_tests_properties(lua_scenario_${name} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# A loadable module for a stock lua5.4: the library's objects without
+# liblua (the interpreter provides the Lua API), named f16damage.so.
+add_library(f16damage_lua_module MODULE $<TARGET_OBJECTS:f16damage_objects>)
+target_link_libraries(f16damage_lua_module PRIVATE f16d::cjson m)
+set_target_properties(f16damage_lua_module PROPERTIES PREFIX "" OUTPUT_NAME f16damage
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lua_module)
+if(F16D_LUA_INTERPRETER AND NOT F16D_SANITIZE)
+  add_test(NAME lua_stock_require
+           COMMAND ${F16D_LUA_INTERPRETER}
+                   -e "package.cpath='${PROJECT_BINARY_DIR}/lua_module/?.so;'..package.cpath"
+                   ${CMAKE_CURRENT_LIST_DIR}/stock_require.lua
+           WORKING_DIRECTORY ${F16D_LUA_TEST_WORKDIR})
+endif()
