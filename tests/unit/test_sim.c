@@ -219,6 +219,19 @@ static void bad_arguments_should_return_errors(void **state)
     q.airspeed_mps = 150.0;
     q.altitude_m = -100.0;
     assert_int_equal(f16d_sim_trim(sim, &q, &r), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_set_physics(sim, (f16d_physics)5), F16D_E_INVALID_ARG);
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "physics"));
+    assert_int_equal(f16d_sim_set_reference_geometry(sim, (f16d_reference_geometry)5),
+                     F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_set_controls_layout(sim, (f16d_controls_layout)5),
+                     F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_outputs(sim, NULL), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_config_get(sim, NULL), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_get_controls(sim, NULL), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_trim(sim, NULL, &r), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_damage_load_preset(f16d_sim_damage(sim), "NO_SUCH_PRESET"),
+                     F16D_E_UNKNOWN_NAME);
+    assert_non_null(strstr(f16d_damage_errmsg(f16d_sim_damage(sim)), "NO_SUCH_PRESET"));
     assert_int_equal(f16d_sim_get_state(NULL, &s), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_sim_step(NULL, 1), F16D_E_INVALID_ARG);
     assert_non_null(f16d_sim_errmsg(NULL));
