@@ -55,3 +55,9 @@ if(F16D_LUA_INTERPRETER AND NOT F16D_SANITIZE)
                    ${CMAKE_CURRENT_LIST_DIR}/stock_require.lua
            WORKING_DIRECTORY ${F16D_LUA_TEST_WORKDIR})
 endif()
+
+# The host example (its own flight model + Lua scripts on a damage handle).
+if(TARGET example_host_loop_lua)
+  add_test(NAME lua_example_host_loop COMMAND example_host_loop_lua)
+  set_tests_properties(lua_example_host_loop PROPERTIES PASS_REGULAR_EXPRESSION "engine thrust_factor 1 -> 0.5")
+endif()
