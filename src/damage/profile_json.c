@@ -184,9 +184,7 @@ cJSON *f16d_event_to_cjson(const f16d_event *ev)
         case F16D_EVENT_STRUCTURAL_CHANGE: {
             cJSON *j = NULL;
             ok = f16d_json_add_number(pl, "mass_delta_kg", ev->structural_change.mass_delta_kg) &&
-                 cJSON_AddItemToObject(pl, "cg_shift_m",
-                                       cJSON_CreateDoubleArray(ev->structural_change.cg_shift_m,
-                                                               3)) &&
+                 f16d_json_add_vector(pl, "cg_shift_m", ev->structural_change.cg_shift_m, 3) &&
                  (j = cJSON_AddObjectToObject(pl, "inertia_delta")) != NULL;
             for (int k = 0; ok && k < 6; k++)
                 ok = f16d_json_add_number(j, INERTIA_KEYS[k],

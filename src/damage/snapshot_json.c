@@ -58,7 +58,7 @@ F16D_API f16d_status f16d_damage_snapshot_json(const f16d_damage *damage, char *
     ok = ok && f16d_json_add_number(en, "thrust_factor", damage->engine.thrust_factor) &&
          cJSON_AddBoolToObject(en, "hard_failure", damage->engine.hard_failure != 0) &&
          f16d_json_add_number(st, "mass_delta_kg", damage->dm_struct) &&
-         cJSON_AddItemToObject(st, "cg_shift_m", cJSON_CreateDoubleArray(damage->dr_struct, 3)) &&
+         f16d_json_add_vector(st, "cg_shift_m", damage->dr_struct, 3) &&
          (j = cJSON_AddObjectToObject(st, "inertia_delta_kgm2")) != NULL;
     for (k = 0; ok && k < 6; k++)
         ok = f16d_json_add_number(j, KEYS6[k], damage->dJ_struct[k]) != NULL;

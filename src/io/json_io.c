@@ -312,7 +312,46 @@ f16d_status f16d_json_check_fields(const cJSON *obj, const char *const *allowed,
     return F16D_OK;
 }
 
+/* The shortest of %.15g, %.16g, %.17g that reads back to the same double
+ * (cJSON's own printer accepts a near miss, which breaks round trips). */
+static cJSON *exact_number(double v)
+{
+    char buf[40];
+    int prec;
+    if (!isfinite(v))
+        return cJSON_CreateNull();
+    for (prec = 15; prec <= 17; prec++) {
+        snprintf(buf, sizeof buf, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            break;
+    }
+    return cJSON_CreateRaw(buf);
+}
+
 cJSON *f16d_json_add_number(cJSON *obj, const char *name, double v)
 {
-    return cJSON_AddNumberToObject(obj, name, v);
+    cJSON *n = exact_number(v);
+    if (n == NULL)
+        return NULL;
+    if (!cJSON_AddItemToObject(obj, name, n)) {
+        cJSON_Delete(n);
+        return NULL;
+    }
+    return n;
+}
+
+cJSON *f16d_json_add_vector(cJSON *obj, const char *name, const double *v, size_t n)
+{
+    cJSON *arr = cJSON_AddArrayToObject(obj, name);
+    size_t i;
+    if (arr == NULL)
+        return NULL;
+    for (i = 0; i < n; i++) {
+        cJSON *x = exact_number(v[i]);
+        if (x == NULL || !cJSON_AddItemToArray(arr, x)) {
+            cJSON_Delete(x);
+            return NULL;
+        }
+    }
+    return arr;
 }

@@ -64,7 +64,9 @@ void f16d_json_errf(char *err, size_t err_len, const char *fmt, ...)
 #endif
     ;
 
-/* Adds a number, failing (NULL) on allocation failure. */
+/* Adds a number printed so it reads back to the same double (NULL on
+ * allocation failure); and an array of n such numbers. */
 cJSON *f16d_json_add_number(cJSON *obj, const char *name, double v);
+cJSON *f16d_json_add_vector(cJSON *obj, const char *name, const double *v, size_t n);
 
 #endif
