@@ -132,8 +132,11 @@ void suite_tap_case(FILE *fp, const suite_case *c, size_t number)
         fprintf(fp, "ok %zu - %s # SKIP %s\n", number, c->path, c->error);
         return;
     }
-    fprintf(fp, "# Subtest: %s\n", c->path);
-    fprintf(fp, "    1..%zu\n", c->n_expects);
+    /* A case that never reached its expectations has no subtest. */
+    if (c->n_expects > 0 || c->status == CASE_PASS) {
+        fprintf(fp, "# Subtest: %s\n", c->path);
+        fprintf(fp, "    1..%zu\n", c->n_expects);
+    }
     for (size_t k = 0; k < c->n_expects; k++) {
         const suite_expect *e = &c->expects[k];
         char *name = suite_clean_text(e->name);

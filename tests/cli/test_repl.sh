@@ -1,0 +1,32 @@
+# f16damage repl through piped stdin: expression echo, a multi-line
+# function definition, an error that does not end the session, sim:run
+# from the prompt, readable tables, .help.
+. "$(dirname "$0")/lib.sh"
+cat > "$WORK/in.lua" <<'LUA'
+1 + 2
+function twice(x)
+  return 2 * x
+end
+twice(21)
+error("boom on purpose")
+"still alive"
+{a = 1, b = {2, 3}}
+r = sim:run{until_s = 0.5}
+sim:get("sim/time-sec") >= 0.5
+.help
+LUA
+"$F16DAMAGE" repl < "$WORK/in.lua" > "$WORK/out" 2> "$WORK/err"
+rc=$?
+[ "$rc" -eq 3 ] || fail "piped repl with an error: exit $rc, want 3"
+has "$WORK/out" "3"
+has "$WORK/out" "42"
+has "$WORK/err" "boom on purpose"
+has "$WORK/out" "still alive"
+has "$WORK/out" '{a = 1, b = {2, 3}}'
+has "$WORK/out" "true"
+has "$WORK/out" ".quit"
+printf 'x = 1\nx + 1\n' | "$F16DAMAGE" repl > "$WORK/out2" 2>&1 || fail "clean piped session failed"
+has "$WORK/out2" "2"
+printf 'function f()\n' | "$F16DAMAGE" repl > /dev/null 2> "$WORK/err3"
+[ $? -eq 2 ] || fail "input ending inside a statement: want exit 2"
+finish
