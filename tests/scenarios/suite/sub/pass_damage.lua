@@ -13,6 +13,7 @@ return f16.scenario {
   end,
   expect = {
     expect.summary("one event fired", function(s) return #s.events == 1, #s.events .. " events" end),
-    expect.eventually("rolls left", { "attitude/phi-rad", "<", -0.001 }),
+    expect.eventually("rolls (either way: the sign depends on the physics option)",
+                      { "attitude/phi-rad", "abs>", 0.001 }),
   },
 }
