@@ -312,7 +312,7 @@ void l_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s)
     f16d_controls c = s->cmd;
     int t = lua_gettop(L);
     c.throttle = cmd_field(L, t, "throttle", c.throttle);
-    double e = cmd_field(L, t, "elevator_rad", NAN);
+    double e = cmd_field(L, t, "elevator_rad", (double)NAN);
     if (!isnan(e))
         c.stab_left_rad = c.stab_right_rad = e;
     c.stab_left_rad = cmd_field(L, t, "stab_left_rad", c.stab_left_rad);

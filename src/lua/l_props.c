@@ -232,7 +232,7 @@ double l_prop_get(lua_State *L, l_sim *s, const l_prop_ref *ref)
         uint64_t n = f16d_sim_step_count(s->sim);
         if (!s->out_ok || s->out_stamp != n) {
             if (f16d_sim_outputs(s->sim, &s->out) != F16D_OK)
-                return NAN;
+                return (double)NAN;
             s->out_ok = 1;
             s->out_stamp = n;
         }
@@ -260,7 +260,7 @@ double l_prop_get(lua_State *L, l_sim *s, const l_prop_ref *ref)
     }
     case LP_SECTION: {
         f16d_section_info si;
-        double f = NAN;
+        double f = (double)NAN;
         if (f16d_aircraft_section(f16d_damage_aircraft(s->damage), ref->index, &si) == F16D_OK)
             f16d_damage_section_loss(s->damage, si.name, &f);
         return f;
@@ -276,7 +276,7 @@ double l_prop_get(lua_State *L, l_sim *s, const l_prop_ref *ref)
         return 0.0;
     }
     }
-    return NAN;
+    return (double)NAN;
 }
 
 static void store(void *base, size_t off, double v)

@@ -284,7 +284,7 @@ static int m_run(lua_State *L)
     double *mn = (double *)lua_newuserdatauv(L, 2 * n_ids * sizeof(double), 0); /* 4 */
     double *mx = mn + n_ids;
     for (size_t i = 0; i < 2 * n_ids; i++)
-        mn[i] = NAN;
+        mn[i] = (double)NAN;
 
     /* 5 = writer (to-be-closed), 6 = log table or nil */
     writer *w = (writer *)lua_newuserdatauv(L, sizeof *w, 0);

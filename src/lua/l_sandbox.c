@@ -95,15 +95,16 @@ void l_budget_reset(struct f16d_lua *e)
 /* load(chunk[, name[, mode[, env]]]): text chunks only. */
 static int safe_load(lua_State *L)
 {
-    int n = lua_gettop(L);
-    lua_getfield(L, lua_upvalueindex(1), "load");
+    int has_env = lua_gettop(L) >= 4;
+    lua_settop(L, 4);
+    lua_pushvalue(L, lua_upvalueindex(1)); /* the original load */
     lua_pushvalue(L, 1);
     lua_pushvalue(L, 2);
     lua_pushliteral(L, "t");
-    if (n >= 4)
+    if (has_env)
         lua_pushvalue(L, 4);
-    lua_call(L, n >= 4 ? 4 : 3, LUA_MULTRET);
-    return lua_gettop(L) - n;
+    lua_call(L, has_env ? 4 : 3, LUA_MULTRET);
+    return lua_gettop(L) - 4;
 }
 
 static int safe_write(lua_State *L)
@@ -186,7 +187,7 @@ static int open_sandbox(lua_State *L)
     lua_setglobal(L, "dofile");
     lua_pushnil(L);
     lua_setglobal(L, "loadfile");
-    lua_pushglobaltable(L);
+    lua_getglobal(L, "load");
     lua_pushcclosure(L, safe_load, 1);
     lua_setglobal(L, "load");
     /* string.dump makes binary chunks */

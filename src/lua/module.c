@@ -80,8 +80,10 @@ static int l_param(lua_State *L)
 static int l_seed(lua_State *L)
 {
     lua_getfield(L, LUA_REGISTRYINDEX, L_REG_SEED);
-    if (!lua_isinteger(L, -1))
+    if (!lua_isinteger(L, -1)) {
+        lua_pop(L, 1);
         lua_pushinteger(L, 1);
+    }
     return 1;
 }
 
@@ -89,10 +91,13 @@ static int l_seed(lua_State *L)
  * output paths); used by the scenario runner in scenario.lua. */
 static int l_context(lua_State *L)
 {
-    lua_createtable(L, 0, 4);
-    l_seed(L);
-    lua_setfield(L, -3, "seed");
-    lua_pop(L, 1);
+    lua_createtable(L, 0, 6);
+    lua_getfield(L, LUA_REGISTRYINDEX, L_REG_SEED);
+    if (!lua_isinteger(L, -1)) {
+        lua_pop(L, 1);
+        lua_pushinteger(L, 1);
+    }
+    lua_setfield(L, -2, "seed");
     static const char *const keys[] = {"until_s", "csv", "json", NULL};
     for (int i = 0; keys[i]; i++) {
         lua_pushfstring(L, "f16damage.ctx.%s", keys[i]);
