@@ -105,7 +105,7 @@ static void in_place_and_bad_arguments(void **st)
     assert_true(u[0] == 0.05 && u[1] == 0.2);
     assert_int_equal(f16d_damage_map_controls(d, 0.0, u, 5, u), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_damage_map_controls(d, 0.0, u, 2, u), F16D_E_INVALID_ARG);
-    u[1] = NAN;
+    u[1] = (double)NAN;
     assert_int_equal(f16d_damage_map_controls(d, 0.0, u, 4, u), F16D_E_INVALID_ARG);
     assert_non_null(strstr(f16d_damage_errmsg(d), "command 1"));
     assert_int_equal(f16d_damage_map_controls(d, 0.0, NULL, 4, u), F16D_E_INVALID_ARG);

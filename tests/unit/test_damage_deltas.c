@@ -190,8 +190,8 @@ static void bad_arguments(void **st)
     f16d_damage *d = new_damage();
     f16d_aero_deltas dl;
     (void)st;
-    assert_int_equal(f16d_damage_deltas(d, NAN, 0.0, &dl), F16D_E_INVALID_ARG);
-    assert_int_equal(f16d_damage_deltas(d, 0.0, INFINITY, &dl), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_damage_deltas(d, (double)NAN, 0.0, &dl), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_damage_deltas(d, 0.0, (double)INFINITY, &dl), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_damage_deltas(d, 0.0, 0.0, NULL), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_damage_deltas(NULL, 0.0, 0.0, &dl), F16D_E_INVALID_ARG);
     f16d_damage_free(d);

@@ -224,14 +224,14 @@ static void bad_events_are_rejected_with_a_clear_message(void **st)
     expect_rejected(ev_loss(1.0, "left_wingtip", 1.0), F16D_E_UNKNOWN_NAME, "left_wingtip");
     expect_rejected(ev_loss(1.0, "left_tip", 1.5), F16D_E_INVALID_ARG, "1.5");
     expect_rejected(ev_loss(1.0, "left_tip", -0.1), F16D_E_INVALID_ARG, "-0.1");
-    expect_rejected(ev_loss(1.0, "left_tip", NAN), F16D_E_INVALID_ARG, "nan");
+    expect_rejected(ev_loss(1.0, "left_tip", (double)NAN), F16D_E_INVALID_ARG, "nan");
     expect_rejected(ev_loss(-1.0, "left_tip", 1.0), F16D_E_INVALID_ARG, "-1");
-    expect_rejected(ev_loss(INFINITY, "left_tip", 1.0), F16D_E_INVALID_ARG, "inf");
+    expect_rejected(ev_loss((double)INFINITY, "left_tip", 1.0), F16D_E_INVALID_ARG, "inf");
     expect_rejected(ev_fail(1.0, "elevator", F16D_FAILURE_JAM, 0.0, 1.0), F16D_E_UNKNOWN_NAME,
                     "elevator");
     expect_rejected(ev_fail(1.0, "rudder", F16D_FAILURE_EFFICIENCY_LOSS, 0.0, 1.2),
                     F16D_E_INVALID_ARG, "1.2");
-    expect_rejected(ev_fail(1.0, "rudder", F16D_FAILURE_EFFICIENCY_LOSS, 0.0, NAN),
+    expect_rejected(ev_fail(1.0, "rudder", F16D_FAILURE_EFFICIENCY_LOSS, 0.0, (double)NAN),
                     F16D_E_INVALID_ARG, "nan");
     expect_rejected(ev_fail(1.0, "rudder", (f16d_failure_mode)99, 0.0, 1.0),
                     F16D_E_UNKNOWN_NAME, "99");
@@ -246,7 +246,7 @@ static void bad_windows(void **st)
     f16d_damage *d = new_damage();
     (void)st;
     assert_int_equal(f16d_damage_update(d, 1.0, 0.5, NULL), F16D_E_INVALID_ARG);
-    assert_int_equal(f16d_damage_update(d, NAN, 0.5, NULL), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_damage_update(d, (double)NAN, 0.5, NULL), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_damage_update(d, 0.0, 0.0, NULL), F16D_OK); /* empty window */
     assert_int_equal(f16d_damage_update(NULL, 0.0, 1.0, NULL), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_damage_schedule(d, NULL), F16D_E_INVALID_ARG);
