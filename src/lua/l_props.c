@@ -425,11 +425,17 @@ static int h_tostring(lua_State *L)
 }
 
 /* ---------------------------------------------------------- state view */
+/* The view's metatable is protected (__metatable), so its metamethods only
+ * ever see a view: skip the registry look-ups of luaL_checkudata here, the
+ * hot path of callbacks reading the state. */
 static l_sim *view_sim(lua_State *L)
 {
-    luaL_checkudata(L, 1, L_STATEVIEW_MT);
-    lua_getiuservalue(L, 1, 1);
-    l_sim *s = l_sim_check(L, -1);
+    if (lua_type(L, 1) != LUA_TUSERDATA || lua_getiuservalue(L, 1, 1) != LUA_TUSERDATA)
+        luaL_error(L, "state view expected");
+    l_sim *s = (l_sim *)lua_touserdata(L, -1);
+    if (s->closed || !s->damage)
+        luaL_error(L, "sim is closed");
+    s->L = L;
     lua_replace(L, 1); /* the view's slot now holds the sim */
     return s;
 }
@@ -496,6 +502,8 @@ void l_props_register(lua_State *L)
     lua_setfield(L, -2, "__tostring");
     lua_pop(L, 1);
     luaL_newmetatable(L, L_STATEVIEW_MT);
+    lua_pushboolean(L, 0);
+    lua_setfield(L, -2, "__metatable");
     lua_pushcfunction(L, v_index);
     lua_setfield(L, -2, "__index");
     lua_pushcfunction(L, v_newindex);
