@@ -169,8 +169,8 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
     }
     if (have_log && !a->no_plot) {
         char title[300];
-        snprintf(title, sizeof title, "%s%s%s", res.name[0] ? res.name : stem,
-                 a->seed_given ? " — seed " : "", "");
+        snprintf(title, sizeof title, "%s (seed %llu)", res.name[0] ? res.name : stem,
+                 (unsigned long long)(a->seed_given ? a->seed : 1));
         if (run_write_plot(svg, title, &log, summary, err, sizeof err) != 0) {
             cli_error(cmdname, "plot: %s", err);
             rc = CLI_FAULT;

@@ -13,6 +13,12 @@
 #include "cli/damage_arg.h"
 #include "cli/options.h"
 
+/* Folds -0 to 0 so outputs do not show "-0" for an exactly zero rate. */
+static double z(double v)
+{
+    return v == 0.0 ? 0.0 : v;
+}
+
 static const char *trim_status_name(f16d_status st)
 {
     switch (st) {
@@ -102,23 +108,23 @@ int cli_trim(int argc, char **argv)
     double elevator = 0.5 * (c->stab_left_rad + c->stab_right_rad);
     if (json) {
         cJSON *o = cJSON_CreateObject();
-        cJSON_AddNumberToObject(o, "throttle", c->throttle);
-        cJSON_AddNumberToObject(o, "elevator_rad", elevator);
-        cJSON_AddNumberToObject(o, "aileron_rad", c->aileron_rad);
-        cJSON_AddNumberToObject(o, "rudder_rad", c->rudder_rad);
-        cJSON_AddNumberToObject(o, "alpha_rad", s->alpha_rad);
-        cJSON_AddNumberToObject(o, "beta_rad", s->beta_rad);
-        cJSON_AddNumberToObject(o, "phi_rad", s->phi_rad);
-        cJSON_AddNumberToObject(o, "theta_rad", s->theta_rad);
-        cJSON_AddNumberToObject(o, "p_rps", s->p_rps);
-        cJSON_AddNumberToObject(o, "q_rps", s->q_rps);
-        cJSON_AddNumberToObject(o, "r_rps", s->r_rps);
-        cJSON_AddNumberToObject(o, "power_pct", s->power_pct);
-        cJSON_AddNumberToObject(o, "residual", res.residual);
+        cJSON_AddNumberToObject(o, "throttle", z(c->throttle));
+        cJSON_AddNumberToObject(o, "elevator_rad", z(elevator));
+        cJSON_AddNumberToObject(o, "aileron_rad", z(c->aileron_rad));
+        cJSON_AddNumberToObject(o, "rudder_rad", z(c->rudder_rad));
+        cJSON_AddNumberToObject(o, "alpha_rad", z(s->alpha_rad));
+        cJSON_AddNumberToObject(o, "beta_rad", z(s->beta_rad));
+        cJSON_AddNumberToObject(o, "phi_rad", z(s->phi_rad));
+        cJSON_AddNumberToObject(o, "theta_rad", z(s->theta_rad));
+        cJSON_AddNumberToObject(o, "p_rps", z(s->p_rps));
+        cJSON_AddNumberToObject(o, "q_rps", z(s->q_rps));
+        cJSON_AddNumberToObject(o, "r_rps", z(s->r_rps));
+        cJSON_AddNumberToObject(o, "power_pct", z(s->power_pct));
+        cJSON_AddNumberToObject(o, "residual", z(res.residual));
         cJSON_AddStringToObject(o, "status", trim_status_name(st));
         if (split_stab) {
-            cJSON_AddNumberToObject(o, "stab_left_rad", c->stab_left_rad);
-            cJSON_AddNumberToObject(o, "stab_right_rad", c->stab_right_rad);
+            cJSON_AddNumberToObject(o, "stab_left_rad", z(c->stab_left_rad));
+            cJSON_AddNumberToObject(o, "stab_right_rad", z(c->stab_right_rad));
         }
         cJSON_AddStringToObject(o, "limit", res.limit);
         cJSON_AddNumberToObject(o, "iterations", res.iterations);
@@ -127,21 +133,21 @@ int cli_trim(int argc, char **argv)
     } else {
         printf("trim at altitude %g m, airspeed %g m/s, gamma %g rad, turn rate %g rad/s%s%s\n",
                alt, vt, gamma, turn, damage ? ", damage " : "", damage ? damage : "");
-        printf("  %-14s %.9g\n", "throttle", c->throttle);
-        printf("  %-14s %.9g\n", "elevator_rad", elevator);
+        printf("  %-14s %.9g\n", "throttle", z(c->throttle));
+        printf("  %-14s %.9g\n", "elevator_rad", z(elevator));
         if (split_stab)
             printf("  %-14s %.9g\n  %-14s %.9g\n", "stab_left_rad", c->stab_left_rad,
                    "stab_right_rad", c->stab_right_rad);
-        printf("  %-14s %.9g\n", "aileron_rad", c->aileron_rad);
-        printf("  %-14s %.9g\n", "rudder_rad", c->rudder_rad);
-        printf("  %-14s %.9g\n", "alpha_rad", s->alpha_rad);
-        printf("  %-14s %.9g\n", "beta_rad", s->beta_rad);
-        printf("  %-14s %.9g\n", "phi_rad", s->phi_rad);
-        printf("  %-14s %.9g\n", "theta_rad", s->theta_rad);
-        printf("  %-14s %.9g\n", "p_rps", s->p_rps);
-        printf("  %-14s %.9g\n", "q_rps", s->q_rps);
-        printf("  %-14s %.9g\n", "r_rps", s->r_rps);
-        printf("  %-14s %.9g\n", "power_pct", s->power_pct);
+        printf("  %-14s %.9g\n", "aileron_rad", z(c->aileron_rad));
+        printf("  %-14s %.9g\n", "rudder_rad", z(c->rudder_rad));
+        printf("  %-14s %.9g\n", "alpha_rad", z(s->alpha_rad));
+        printf("  %-14s %.9g\n", "beta_rad", z(s->beta_rad));
+        printf("  %-14s %.9g\n", "phi_rad", z(s->phi_rad));
+        printf("  %-14s %.9g\n", "theta_rad", z(s->theta_rad));
+        printf("  %-14s %.9g\n", "p_rps", z(s->p_rps));
+        printf("  %-14s %.9g\n", "q_rps", z(s->q_rps));
+        printf("  %-14s %.9g\n", "r_rps", z(s->r_rps));
+        printf("  %-14s %.9g\n", "power_pct", z(s->power_pct));
         printf("  %-14s %.3g\n", "residual", res.residual);
         printf("  %-14s %s%s%s\n", "status", trim_status_name(st), res.limit[0] ? ": " : "",
                res.limit);
