@@ -164,9 +164,12 @@ typedef struct f16d_mass_properties {
 /** Reference geometry: what the plant uses, and the specification's
  *  section aggregates (S = sum of surviving wing area, b, MAC). */
 typedef struct f16d_geometry {
-    double S_m2, b_m, cbar_m;                         /* plant values */
-    double sections_S_m2, sections_b_m, sections_cbar_m; /* aggregates now */
-    double base_S_m2, base_b_m, base_cbar_m;          /* section aggregates healthy */
+    double S_m2, b_m, cbar_m;                            /* plant values (by mode) */
+    double sections_S_m2, sections_b_m, sections_cbar_m; /* section aggregates now */
+    /* Section aggregates of the healthy aircraft: the specification's
+     * S_base, b_base = 2 max|y_s|, cbar_base that normalise the deltas. */
+    double sections_base_S_m2, sections_base_b_m, sections_base_cbar_m;
+    double base_S_m2, base_b_m, base_cbar_m;             /* the plant's healthy values */
 } f16d_geometry;
 
 /** The six dimensionless aerodynamic deltas of the specification
@@ -340,6 +343,11 @@ F16D_API f16d_status f16d_damage_deltas(const f16d_damage *damage, double alpha_
  *  one through the control failures, at time t. u_eff may equal u_cmd. */
 F16D_API f16d_status f16d_damage_map_controls(f16d_damage *damage, double t_s,
                                               const double *u_cmd, size_t n, double *u_eff);
+/** Aerodynamic effectiveness of each control channel (split-stab order);
+ *  1.0 under physics "seed", (1 - f_s) of a carrying section under
+ *  "consistent". A host multiplies its surface effect by it. */
+F16D_API f16d_status f16d_damage_surface_effectiveness(const f16d_damage *damage,
+                                                       double eff[F16D_U_COUNT]);
 /** T_eff = 0 on hard failure, else tau * T_base (N). */
 F16D_API double f16d_damage_effective_thrust(const f16d_damage *damage, double base_thrust_N);
 /** Observation for learning agents: f_s of every section in geometry order

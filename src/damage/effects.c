@@ -83,8 +83,22 @@ F16D_API f16d_status f16d_damage_geometry(const f16d_damage *damage, f16d_refere
         out->b_m = ac->base_b_m;
         out->cbar_m = ac->base_cbar_m;
     }
+    out->sections_base_S_m2 = ac->S_base;
+    out->sections_base_b_m = ac->b_base;
+    out->sections_base_cbar_m = ac->cbar_base;
     out->sections_S_m2 = damage->agg.S;
     out->sections_b_m = damage->agg.b;
     out->sections_cbar_m = damage->agg.cbar;
+    return F16D_OK;
+}
+
+F16D_API f16d_status f16d_damage_surface_effectiveness(const f16d_damage *damage,
+                                                       double eff[F16D_U_COUNT])
+{
+    int i;
+    if (damage == NULL || eff == NULL)
+        return F16D_E_INVALID_ARG;
+    for (i = 0; i < F16D_U_COUNT; i++)
+        eff[i] = damage->fx.surface_effectiveness[i];
     return F16D_OK;
 }

@@ -100,9 +100,9 @@ static void rescale_deltas(const f16d_sim *sim, f16d_plant *p)
     const f16d_geometry *g = &sim->healthy_geometry;
     const double S = p->S_ft2 * F16D_M_PER_FT * F16D_M_PER_FT;
     const double b = p->b_ft * F16D_M_PER_FT, c = p->cbar_ft * F16D_M_PER_FT;
-    const double kF = S > 0.0 ? g->sections_S_m2 / S : 0.0;
-    const double kb = b > 0.0 ? g->sections_b_m / b : 0.0;
-    const double kc = c > 0.0 ? g->sections_cbar_m / c : 0.0;
+    const double kF = S > 0.0 ? g->sections_base_S_m2 / S : 0.0;
+    const double kb = b > 0.0 ? g->sections_base_b_m / b : 0.0;
+    const double kc = c > 0.0 ? g->sections_base_cbar_m / c : 0.0;
     p->Cy_alpha *= kF;
     p->Cx0 *= kF;
     p->Cz_beta *= kF;
