@@ -136,8 +136,9 @@ void f16d_dmg_clear_state(f16d_damage *d);
 void *f16d_dmg_grow(void *buf, size_t *cap, size_t need, size_t elem);
 
 /* geometry.c */
+/* *where (may be NULL) receives the section node being read when it fails. */
 f16d_status f16d_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, const char *src,
-                                     char *err, size_t err_len);
+                                     char *err, size_t err_len, const cJSON **where);
 int f16d_section_index_of(const f16d_aircraft *ac, const char *name);
 
 /* events.c */

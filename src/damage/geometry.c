@@ -305,11 +305,11 @@ static f16d_status derive_balance(f16d_aircraft *ac, size_t bi, const char *src,
 }
 
 f16d_status f16d_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, const char *src,
-                                     char *err, size_t err_len)
+                                     char *err, size_t err_len, const cJSON **where)
 {
     static const char *const fields[] = {"aircraft", "description", "units", "base",
                                          "sections", "comment", NULL};
-    const cJSON *secs, *js;
+    const cJSON *secs, *js, *balance_node = NULL;
     double zero[F16D_MAX_SECTIONS] = {0.0}, z3[3] = {0.0, 0.0, 0.0}, z6[6] = {0};
     int have_mass, have_geom, balance = -1;
     double ymax = 0.0;
@@ -344,6 +344,8 @@ f16d_status f16d_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, const
     cJSON_ArrayForEach(js, secs)
     {
         f16d_section *s = &ac->sec[i];
+        if (where)
+            *where = js;
         if ((st = parse_section(js, i, src, s, err, err_len)) != F16D_OK)
             return st;
         for (j = 0; j < i; j++) {
@@ -361,12 +363,15 @@ f16d_status f16d_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, const
                 return F16D_E_PARSE;
             }
             balance = (int)i;
+            balance_node = js;
         }
         if (s->type == SEC_WING && fabs(s->r[1]) > ymax)
             ymax = fabs(s->r[1]);
         i++;
     }
     ac->n = n;
+    if (where) /* later errors concern the balance section, or the whole file */
+        *where = balance_node;
 
     if (balance >= 0) {
         if (!have_mass) {
@@ -433,7 +438,10 @@ F16D_API f16d_status f16d_aircraft_parse_json(f16d_aircraft **out, const char *j
         f16d_json_errf(errmsg, errmsg_len, "%s: out of memory", src);
         return F16D_E_NOMEM;
     }
-    st = f16d_aircraft_from_cjson(ac, root, src, errmsg, errmsg_len);
+    const cJSON *where = NULL;
+    st = f16d_aircraft_from_cjson(ac, root, src, errmsg, errmsg_len, &where);
+    if (st != F16D_OK && where)
+        f16d_json_locate_message(errmsg, errmsg_len, src, json, len, root, where);
     cJSON_Delete(root);
     if (st != F16D_OK) {
         free(ac);

@@ -238,8 +238,11 @@ F16D_API f16d_status f16d_damage_parse_profile(f16d_damage *damage, const char *
             snprintf(msg, sizeof msg, "%s", damage->errmsg);
             (void)f16d_dmg_fail(damage, st, "%s: %s", ctx, msg);
         }
-        if (st != F16D_OK)
+        if (st != F16D_OK) {
+            f16d_json_locate_message(damage->errmsg, sizeof damage->errmsg, src, json, len, root,
+                                     it);
             break;
+        }
         i++;
     }
     cJSON_Delete(root);

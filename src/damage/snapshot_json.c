@@ -80,8 +80,9 @@ typedef struct parsed_state {
     f16d_physics physics;
 } parsed_state;
 
+/* *where receives the node being read when parsing fails (for line:col). */
 static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *src,
-                               parsed_state *ps)
+                               parsed_state *ps, const cJSON **where)
 {
     static const char *const top[] = {"format", "version", "physics", "section_loss",
                                       "control_failures", "engine", "structural", NULL};
@@ -116,6 +117,7 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
                              src);
     cJSON_ArrayForEach(it, o)
     {
+        *where = it;
         int i = f16d_section_index_of(&d->ac, it->string);
         double f = -1.0;
         if (i < 0)
@@ -136,6 +138,7 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
     k = 0;
     cJSON_ArrayForEach(it, o)
     {
+        *where = it;
         /* Reuse the event payload reader and checks for each entry. */
         f16d_event ev;
         cJSON *wrap = cJSON_CreateObject();
@@ -167,6 +170,7 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
     }
     o = cJSON_GetObjectItemCaseSensitive(root, "engine");
     if (o != NULL) {
+        *where = o;
         snprintf(ctx, sizeof ctx, "%s: engine", src);
         if (!cJSON_IsObject(o))
             return f16d_dmg_fail(d, F16D_E_PARSE, "%s: expected an object", ctx);
@@ -181,6 +185,7 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
     }
     o = cJSON_GetObjectItemCaseSensitive(root, "structural");
     if (o != NULL) {
+        *where = o;
         const cJSON *jo;
         snprintf(ctx, sizeof ctx, "%s: structural", src);
         if (!cJSON_IsObject(o))
@@ -228,7 +233,11 @@ F16D_API f16d_status f16d_damage_restore_json(f16d_damage *damage, const char *j
         cJSON_Delete(root);
         return f16d_dmg_fail(damage, F16D_E_NOMEM, "%s: out of memory", src);
     }
-    st = parse_state(damage, root, src, ps);
+    const cJSON *where = NULL;
+    st = parse_state(damage, root, src, ps, &where);
+    if (st != F16D_OK && where)
+        f16d_json_locate_message(damage->errmsg, sizeof damage->errmsg, src, json, len, root,
+                                 where);
     cJSON_Delete(root);
     for (i = 0; i < damage->n_ctl; i++)
         n_custom += damage->ctl[i].fn != NULL;

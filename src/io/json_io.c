@@ -355,3 +355,110 @@ cJSON *f16d_json_add_vector(cJSON *obj, const char *name, const double *v, size_
     }
     return arr;
 }
+
+/* ------------------------------------------------------------------ */
+/* Positions of parsed nodes                                           */
+/* ------------------------------------------------------------------ */
+/*
+ * cJSON keeps no source positions, so a semantic error (a negative mass, an
+ * unknown section) is located afterwards by walking the text in lockstep
+ * with the tree it produced: the text parsed, so its structure matches the
+ * tree node for node (duplicate keys included, in order). Only run on
+ * errors: O(size of the text).
+ */
+typedef struct {
+    const char *t;
+    size_t n, i;
+    const cJSON *target;
+    size_t found; /* offset of the target, or (size_t)-1 */
+    int depth;
+} json_walk;
+
+static void walk_ws(json_walk *w)
+{
+    while (w->i < w->n && (w->t[w->i] == ' ' || w->t[w->i] == '\t' || w->t[w->i] == '\n' ||
+                           w->t[w->i] == '\r'))
+        w->i++;
+}
+
+static void walk_string(json_walk *w)
+{
+    if (w->i < w->n && w->t[w->i] == '"')
+        w->i++;
+    while (w->i < w->n && w->t[w->i] != '"') {
+        if (w->t[w->i] == '\\')
+            w->i++;
+        w->i++;
+    }
+    w->i++; /* closing quote */
+}
+
+static void walk_value(json_walk *w, const cJSON *item)
+{
+    walk_ws(w);
+    if (item == w->target && w->found == (size_t)-1)
+        w->found = w->i;
+    if (w->i >= w->n || w->depth > 1000)
+        return;
+    char c = w->t[w->i];
+    if (c == '{' || c == '[') {
+        w->depth++;
+        w->i++;
+        for (const cJSON *ch = item ? item->child : NULL; ch; ch = ch->next) {
+            walk_ws(w);
+            if (c == '{') {
+                walk_string(w); /* key */
+                walk_ws(w);
+                w->i++; /* ':' */
+            }
+            walk_value(w, ch);
+            walk_ws(w);
+            if (w->i < w->n && w->t[w->i] == ',')
+                w->i++;
+        }
+        walk_ws(w);
+        w->i++; /* closing bracket */
+        w->depth--;
+    } else if (c == '"') {
+        walk_string(w);
+    } else {
+        while (w->i < w->n && !strchr(",]} \t\r\n", w->t[w->i]))
+            w->i++;
+    }
+}
+
+int f16d_json_position(const char *text, size_t len, const cJSON *root, const cJSON *node,
+                       unsigned *line, unsigned *col)
+{
+    if (!text || !root || !node)
+        return 0;
+    json_walk w = {text, len, 0, node, (size_t)-1, 0};
+    walk_value(&w, root);
+    if (w.found == (size_t)-1)
+        return 0;
+    unsigned l = 1, c = 1;
+    for (size_t i = 0; i < w.found && i < len; i++) {
+        if (text[i] == '\n') {
+            l++;
+            c = 1;
+        } else {
+            c++;
+        }
+    }
+    *line = l;
+    *col = c;
+    return 1;
+}
+
+void f16d_json_locate_message(char *msg, size_t cap, const char *source, const char *text,
+                              size_t len, const cJSON *root, const cJSON *node)
+{
+    unsigned line, col;
+    size_t ls = source ? strlen(source) : 0;
+    if (!msg || !cap || !source || strncmp(msg, source, ls) != 0 || msg[ls] != ':' ||
+        msg[ls + 1] != ' ' || !f16d_json_position(text, len, root, node, &line, &col))
+        return;
+    char tmp[1024];
+    snprintf(tmp, sizeof tmp, "%s:%u:%u:%s", source, line, col, msg + ls + 1);
+    snprintf(msg, cap, "%s", tmp);
+}

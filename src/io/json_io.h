@@ -54,6 +54,15 @@ f16d_status f16d_json_get_vector(const cJSON *obj, const char *field, int requir
 f16d_status f16d_json_check_fields(const cJSON *obj, const char *const *allowed,
                                    const char *ctx, char *err, size_t err_len);
 
+/* Line and column (1-based) in text of node, a node of the tree parsed
+ * from text with root; 0 when not found. Walks the text: use on errors. */
+int f16d_json_position(const char *text, size_t len, const cJSON *root, const cJSON *node,
+                       unsigned *line, unsigned *col);
+/* Rewrites a message "source: ..." as "source:line:col: ..." with the
+ * position of node; leaves other messages alone. */
+void f16d_json_locate_message(char *msg, size_t cap, const char *source, const char *text,
+                              size_t len, const cJSON *root, const cJSON *node);
+
 /* A short description of a JSON value's type for messages ("string"...). */
 const char *f16d_json_type_name(const cJSON *item);
 

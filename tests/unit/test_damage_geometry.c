@@ -133,6 +133,10 @@ static void validation_errors_name_section_and_field(void **st)
     expect_error("\"mass_kg\": 50.0", "\"mass_kg\": -5", "'mass_kg'", "negative");
     expect_error("\"area_m2\": 2.0", "\"area_m2\": -2.0", "'area_m2'", "negative");
     expect_error("\"name\": \"w2\"", "\"name\": \"w1\"", "duplicate", "'w1'");
+    /* semantic errors carry the line:column of the section's object: w2
+     * opens on line 5, column 2 of BASE_JSON */
+    expect_error("\"side\": \"right\", \"area_m2\": 2.0", "\"side\": \"right\", \"area_m2\": -2.0",
+                 "geom.json:5:2: section 'w2'", "negative");
     expect_error("\"type\": \"wing\"", "\"type\": \"winglet\"", "unknown type 'winglet'", NULL);
     expect_error("\"side\": \"left\"", "\"side\": \"top\"", "unknown side 'top'", NULL);
     expect_error("\"aileron_right\"", "\"flap\"", "unknown surface 'flap'", "section 'w2'");

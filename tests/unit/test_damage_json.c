@@ -132,6 +132,12 @@ static void bad_profiles_keep_the_previous_one(void **st)
                             "{\"section\": \"left_tip\", \"loss_fraction\": 1, \"lossy\": 1}"),
                          F16D_E_PARSE, "ev1", "unknown field 'lossy'");
     expect_profile_error("{\"evts\": []}", F16D_E_PARSE, "events", NULL);
+    /* a semantic error is located at its event object: line 3, column 3 */
+    expect_profile_error("{\"events\": [\n  {\"trigger_time\": 1, \"event_type\": \"engine_failure\", "
+                         "\"payload\": {\"thrust_factor\": 0.5}},\n"
+                         "  {\"trigger_time\": 2, \"event_type\": \"section_loss\", \"payload\": "
+                         "{\"section\": \"nose\", \"loss_fraction\": 1}}]}",
+                         F16D_E_UNKNOWN_NAME, "bad.json:3:3: event #1", "'nose'");
 }
 
 static void snapshot_round_trip(void **st)
