@@ -441,6 +441,14 @@ static void plant_system_rhs(const void *ctx, const double *x, double *xd)
     f16d_plant_rhs(c->plant, x, c->u, c->bypass, xd, NULL);
 }
 
+static void wrap_angle(double *a)
+{
+    if (*a > F16D_PI || *a <= -F16D_PI)
+        *a -= 2.0 * F16D_PI * floor((*a + F16D_PI) / (2.0 * F16D_PI));
+    if (*a <= -F16D_PI) /* (-pi, pi]: -pi maps to +pi */
+        *a += 2.0 * F16D_PI;
+}
+
 static f16d_status step_once(f16d_sim *sim)
 {
     const double t_prev = f16d_sim_time(sim);
@@ -485,6 +493,10 @@ static f16d_status step_once(f16d_sim *sim)
                              "state '%s' became non-finite in the step from t = %.6g s to %.6g s",
                              f16d_state_key(bad), t_prev, t_curr);
     }
+    /* phi and psi enter the equations only through sin and cos: keep them
+     * in (-pi, pi] so logs read as attitudes, not as turns counted */
+    wrap_angle(&sim->x[X_PHI]);
+    wrap_angle(&sim->x[X_PSI]);
     st = f16d_envelope_check(sim, sim->x, t_curr);
     if (st != F16D_OK) {
         memcpy(sim->x, x_prev, sizeof x_prev); /* keep the last state inside */

@@ -343,6 +343,26 @@ static void divergence_should_stop_at_the_step(void **state)
     f16d_sim_free(sim);
 }
 
+/* phi and psi are kept in (-pi, pi] (they enter only through sin/cos). */
+static void roll_and_heading_should_stay_wrapped(void **state)
+{
+    (void)state;
+    f16d_sim *sim = new_sim();
+    f16d_trim_result r;
+    trim(sim, 3000.0, 150.0, 0.0, 0.15, &r); /* psi passes pi after ~21 s */
+    f16d_state s;
+    double psi_max = 0.0;
+    for (int k = 0; k < 3000; k++) {
+        assert_int_equal(f16d_sim_step(sim, 1), F16D_OK);
+        f16d_sim_get_state(sim, &s);
+        assert_true(s.psi_rad > -3.14159265358979323846 && s.psi_rad <= 3.14159265358979323846);
+        assert_true(s.phi_rad > -3.14159265358979323846 && s.phi_rad <= 3.14159265358979323846);
+        psi_max = fmax(psi_max, s.psi_rad);
+    }
+    assert_true(psi_max > 3.0); /* it did go round */
+    f16d_sim_free(sim);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -358,6 +378,7 @@ int main(void)
         cmocka_unit_test(constant_airspeed_should_hold_vt),
         cmocka_unit_test(envelope_should_warn_once_or_stop),
         cmocka_unit_test(divergence_should_stop_at_the_step),
+        cmocka_unit_test(roll_and_heading_should_stay_wrapped),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
