@@ -50,6 +50,14 @@ target_include_directories(f16damage_static PUBLIC
 target_link_libraries(f16damage_static PUBLIC f16d::lua f16d::cjson m)
 set_target_properties(f16damage_static PROPERTIES OUTPUT_NAME f16damage)
 
+# The Lua module for a stock lua5.4 (require "f16damage"): the library's
+# objects without liblua, since the interpreter provides the Lua API and a
+# second copy of the VM must not be loaded. Built as lua_module/f16damage.so.
+add_library(f16damage_lua_module MODULE $<TARGET_OBJECTS:f16damage_objects>)
+target_link_libraries(f16damage_lua_module PRIVATE f16d::cjson m)
+set_target_properties(f16damage_lua_module PROPERTIES PREFIX "" OUTPUT_NAME f16damage
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lua_module)
+
 # ---------------------------------------------------------------- CLI
 file(GLOB F16D_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c)
 if(F16D_CLI_SOURCES)
@@ -82,3 +90,4 @@ if(TARGET f16damage_cli)
   install(TARGETS f16damage_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 install(FILES include/f16damage.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS f16damage_lua_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lua/5.4)

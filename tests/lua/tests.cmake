@@ -42,12 +42,8 @@ foreach(s ${F16D_LUA_SCENARIOS})
   set_tests_properties(lua_scenario_${name} PROPERTIES TIMEOUT 600)
 endforeach()
 
-# A loadable module for a stock lua5.4: the library's objects without
-# liblua (the interpreter provides the Lua API), named f16damage.so.
-add_library(f16damage_lua_module MODULE $<TARGET_OBJECTS:f16damage_objects>)
-target_link_libraries(f16damage_lua_module PRIVATE f16d::cjson m)
-set_target_properties(f16damage_lua_module PROPERTIES PREFIX "" OUTPUT_NAME f16damage
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lua_module)
+# The loadable module (target f16damage_lua_module, top-level CMakeLists.txt)
+# from a stock lua5.4.
 if(F16D_LUA_INTERPRETER AND NOT F16D_SANITIZE)
   add_test(NAME lua_stock_require
            COMMAND ${F16D_LUA_INTERPRETER}
