@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "io/atomic_file.h"
 #include "l_internal.h"
 
 static const char *const type_names[] = {"section_loss", "control_failure", "engine_failure",
@@ -77,6 +78,57 @@ static void opt_vec_field(lua_State *L, int t, const char *k, double *v, int n)
     lua_pop(L, 1);
 }
 
+/* A field under its short Lua name or its profile-JSON name (fraction /
+ * loss_fraction, ...), not both. */
+static double opt_num_alias(lua_State *L, int t, const char *k, const char *json_k, double dflt)
+{
+    int a = lua_getfield(L, t, k) != LUA_TNIL;
+    int b = lua_getfield(L, t, json_k) != LUA_TNIL;
+    lua_pop(L, 2);
+    if (a && b)
+        luaL_error(L, "event fields '%s' and '%s' are the same; give one", k, json_k);
+    return opt_num_field(L, t, b ? json_k : k, dflt);
+}
+
+/* A misspelt field is an error, not a silently ignored default. */
+static void check_keys(lua_State *L, int t, const char *type, const char *const *allowed)
+{
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        int known = 0;
+        if (lua_type(L, -2) == LUA_TSTRING) {
+            const char *k = lua_tostring(L, -2);
+            for (int i = 0; allowed[i] && !known; i++)
+                known = strcmp(k, allowed[i]) == 0;
+            if (!known)
+                luaL_error(L, "%s: unknown event field '%s'", type, k);
+        } else {
+            luaL_error(L, "%s: event fields must be named (got a %s key)", type,
+                       luaL_typename(L, -2));
+        }
+        lua_pop(L, 1);
+    }
+}
+
+static const char *const *allowed_keys(f16d_event_type type)
+{
+    static const char *const sl[] = {"type", "t", "trigger_time", "label", "section",
+                                     "fraction", "loss_fraction", NULL};
+    static const char *const cf[] = {"type", "t", "trigger_time", "label", "surface", "mode",
+                                     "position_rad", "jam_position_rad", "efficiency", NULL};
+    static const char *const ef[] = {"type", "t", "trigger_time", "label", "thrust_factor",
+                                     "hard", "hard_failure", NULL};
+    static const char *const sc[] = {"type", "t", "trigger_time", "label", "mass_delta_kg",
+                                     "cg_shift_m", "inertia_delta_kgm2", NULL};
+    switch (type) {
+    case F16D_EVENT_SECTION_LOSS: return sl;
+    case F16D_EVENT_CONTROL_FAILURE: return cf;
+    case F16D_EVENT_ENGINE_FAILURE: return ef;
+    case F16D_EVENT_STRUCTURAL_CHANGE: return sc;
+    }
+    return sl;
+}
+
 /* ---------------------------------------------------------- table -> event */
 void l_event_check(lua_State *L, int idx, f16d_event *ev)
 {
@@ -94,14 +146,15 @@ void l_event_check(lua_State *L, int idx, f16d_event *ev)
     if (ti < 0)
         luaL_error(L, "unknown event type '%s'", type);
     ev->type = (f16d_event_type)ti;
-    ev->trigger_time_s = opt_num_field(L, t, "t", 0.0);
+    check_keys(L, t, type, allowed_keys(ev->type));
+    ev->trigger_time_s = opt_num_alias(L, t, "t", "trigger_time", 0.0);
     if (ev->trigger_time_s < 0.0)
         luaL_error(L, "event field 't': must be >= 0");
     opt_str_field(L, t, "label", ev->label, sizeof ev->label, 0);
     switch (ev->type) {
     case F16D_EVENT_SECTION_LOSS:
         opt_str_field(L, t, "section", ev->section_loss.section, F16D_NAME_MAX, 1);
-        ev->section_loss.loss_fraction = opt_num_field(L, t, "fraction", 1.0);
+        ev->section_loss.loss_fraction = opt_num_alias(L, t, "fraction", "loss_fraction", 1.0);
         break;
     case F16D_EVENT_CONTROL_FAILURE: {
         char mode[32] = "";
@@ -115,15 +168,22 @@ void l_event_check(lua_State *L, int idx, f16d_event *ev)
             luaL_error(L, "unknown failure mode '%s' (healthy, jam, efficiency_loss, lost, "
                           "free_floating)", mode);
         ev->control_failure.mode = (f16d_failure_mode)mi;
-        ev->control_failure.jam_position_rad = opt_num_field(L, t, "position_rad", 0.0);
+        ev->control_failure.jam_position_rad =
+            opt_num_alias(L, t, "position_rad", "jam_position_rad", 0.0);
         ev->control_failure.efficiency = opt_num_field(L, t, "efficiency", 1.0);
         break;
     }
     case F16D_EVENT_ENGINE_FAILURE: {
         ev->engine_failure.thrust_factor = opt_num_field(L, t, "thrust_factor", 0.0);
-        lua_getfield(L, t, "hard");
-        ev->engine_failure.hard_failure = lua_toboolean(L, -1);
-        lua_pop(L, 1);
+        int h = lua_getfield(L, t, "hard");
+        int hf = lua_getfield(L, t, "hard_failure");
+        if (h != LUA_TNIL && hf != LUA_TNIL)
+            luaL_error(L, "event fields 'hard' and 'hard_failure' are the same; give one");
+        int at = hf != LUA_TNIL ? -1 : -2;
+        if (!lua_isnil(L, at) && !lua_isboolean(L, at))
+            luaL_error(L, "event field 'hard': boolean expected, got %s", luaL_typename(L, at));
+        ev->engine_failure.hard_failure = lua_toboolean(L, at);
+        lua_pop(L, 2);
         break;
     }
     case F16D_EVENT_STRUCTURAL_CHANGE:
@@ -421,27 +481,29 @@ static int m_load_profile(lua_State *L)
     return l_sim_raise(L, s, f16d_damage_load_profile(s->damage, path), "load_profile");
 }
 
-/* Written by the library to path (it writes atomically itself? we do not
- * rely on it: write to a temporary and rename). */
+/* sim:save_profile(path): the profile JSON, written atomically (a
+ * temporary beside path, fsync, rename); a failure (unwritable directory,
+ * full disk) raises with the path and the cause and leaves path untouched. */
 static int m_save_profile(lua_State *L)
 {
     l_sim *s = l_sim_check(L, 1);
     const char *path = luaL_checkstring(L, 2);
-    luaL_Buffer b;
-    luaL_buffinit(L, &b);
-    luaL_addstring(&b, path);
-    luaL_addstring(&b, ".tmp");
-    luaL_pushresult(&b);
-    const char *tmp = lua_tostring(L, -1);
-    f16d_status st = f16d_damage_save_profile(s->damage, tmp);
-    if (st != F16D_OK) {
-        remove(tmp);
+    char *text = NULL;
+    char err[1200];
+    f16d_status st = f16d_damage_profile_json(s->damage, &text);
+    if (st != F16D_OK)
         return l_sim_raise(L, s, st, "save_profile");
+    f16d_atomic_file af;
+    st = f16d_atomic_open(&af, path, err, sizeof err);
+    if (st == F16D_OK) {
+        /* commit checks ferror and reports errno (ENOSPC...) with the path */
+        fputs(text, af.fp);
+        fputc('\n', af.fp);
+        st = f16d_atomic_commit(&af, err, sizeof err);
     }
-    if (rename(tmp, path) != 0) {
-        remove(tmp);
-        return luaL_error(L, "save_profile: cannot rename to '%s'", path);
-    }
+    f16d_free(text);
+    if (st != F16D_OK)
+        return luaL_error(L, "save_profile: %s", err);
     return 0;
 }
 
