@@ -4,9 +4,7 @@
  *  - the full 3x3 inertia matrix and its inverse (computed at events) in
  *    place of the book's c1..c9 constants, because damage makes the tensor
  *    asymmetric (DESIGN 4.4);
- *  - coefficients = tables + damping + cached damage deltas, with the
- *    specification's Russian-style names mapped to body axes here, in one
- *    place (DESIGN 3): CZ = -Cy, CX = -Cx, CY = Cz;
+ *  - coefficients from aero.c (tables + damping + cached damage deltas);
  *  - moments transferred from the aero reference point to the current CG on
  *    all three axes for aerodynamic and thrust forces (DESIGN 4.7), which for
  *    the healthy aircraft is exactly the book's xcg transfer.
@@ -16,29 +14,11 @@
 #include <string.h>
 
 #include "model/actuators.h"
-#include "model/aero_tables.h"
+#include "model/aero.h"
 #include "model/atmosphere.h"
 #include "model/engine.h"
 #include "model/plant.h"
 #include "model/units.h"
-
-/*
- * Differential stabilator roll power. The book's aileron input stands for
- * the whole roll channel, so the tables have no term for a difference of
- * the stab halves. Strip estimate (docs/physics.md): the pitch power of
- * both halves, dCm/d(el) = -0.0095 /deg = -0.5443 /rad (CM table, alpha 0,
- * el -12..+12 deg), is a tail lift coefficient dCL_t/d(el) = -dCm/d(el) *
- * cbar / l_t with the tail arm l_t = 4.5 m (stab sections' x = -4.5 m).
- * Each half carries half of it at y_t = 1.6 m, so a differential
- * deflection dd = (stab_left - stab_right)/2 gives
- *   dCl = dCL_t * (y_t / b) * dd,  positive (right wing down) for dd > 0.
- */
-#define DCM_DEL_PER_RAD (((-.121) - (.107)) / 24.0 * F16D_DEG_PER_RAD)
-#define TAIL_ARM_M 4.5
-#define TAIL_SPAN_POS_M 1.6
-const double f16d_cl_dstab_per_rad = -DCM_DEL_PER_RAD * (F16D_BASE_CBAR_FT * F16D_M_PER_FT) /
-                                     TAIL_ARM_M * TAIL_SPAN_POS_M /
-                                     (F16D_BASE_B_FT * F16D_M_PER_FT);
 
 int f16d_invert3(const double a[3][3], double inv[3][3])
 {
@@ -157,12 +137,7 @@ void f16d_plant_rhs(const f16d_plant *p, const double *x, const double *u, int b
     const double thrust_base = f16d_thrust_lbf(x[X_POW], x[X_ALT], air.mach);
     const double thrust = p->thrust_factor * thrust_base;
 
-    /* surfaces: actuator states, scaled by their aerodynamic effectiveness */
-    const double sl = p->surf_eff[0] * x[X_STAB_L], sr = p->surf_eff[1] * x[X_STAB_R];
-    const double el_deg = 0.5 * (sl + sr) * F16D_DEG_PER_RAD;
-    const double dstab = 0.5 * (sl - sr);
-    const double ail_deg = p->surf_eff[2] * x[X_AIL] * F16D_DEG_PER_RAD;
-    const double rdr_deg = p->surf_eff[3] * x[X_RUD] * F16D_DEG_PER_RAD;
+    /* actuators */
     if (bypass_actuators) {
         xd[X_STAB_L] = xd[X_STAB_R] = xd[X_AIL] = xd[X_RUD] = 0.0;
     } else {
@@ -172,45 +147,10 @@ void f16d_plant_rhs(const f16d_plant *p, const double *x, const double *u, int b
         xd[X_RUD] = f16d_actuator_rate(3, x[X_RUD], u[U_RUD]);
     }
 
-    /* base coefficients from the tables */
-    const double alpha_deg = alpha * F16D_DEG_PER_RAD, beta_deg = beta * F16D_DEG_PER_RAD;
-    double cxt = f16d_cx(alpha_deg, el_deg);
-    double cyt = f16d_cy(beta_deg, ail_deg, rdr_deg);
-    double czt = f16d_cz(alpha_deg, beta_deg, el_deg);
-    const double dail = ail_deg / 20.0, drdr = rdr_deg / 30.0;
-    double clt = f16d_cl(alpha_deg, beta_deg) + f16d_dlda(alpha_deg, beta_deg) * dail +
-                 f16d_dldr(alpha_deg, beta_deg) * drdr + f16d_cl_dstab_per_rad * dstab;
-    double cmt = f16d_cm(alpha_deg, el_deg);
-    double cnt = f16d_cn(alpha_deg, beta_deg) + f16d_dnda(alpha_deg, beta_deg) * dail +
-                 f16d_dndr(alpha_deg, beta_deg) * drdr;
-
-    /* damping */
-    double d[9];
-    f16d_damp(alpha_deg, d);
-    const double tvt = 0.5 / vt, b2v = p->b_ft * tvt, cq = p->cbar_ft * Q * tvt;
-    cxt += cq * d[0];
-    cyt += b2v * (d[1] * R + d[2] * P);
-    czt += cq * d[3];
-    clt += b2v * (d[4] * R + d[5] * P);
-    cmt += cq * d[6];
-    cnt += b2v * (d[7] * R + d[8] * P);
-
-    /* damage deltas (specification names) mapped to body axes */
-    double dCy = 0.0, dCx = 0.0, dCz = 0.0, dMx = 0.0, dMy = 0.0, dMz = 0.0;
-    if (p->has_deltas) {
-        dCy = p->Cy_alpha * alpha;
-        dCx = p->Cx0;
-        dCz = p->Cz_beta * beta;
-        dMx = p->Mx_alpha * alpha;
-        dMy = p->My_alpha * alpha;
-        dMz = p->Mz0;
-        cxt -= dCx; /* Cx: axial, aft positive */
-        cyt += dCz; /* Cz: side force, right positive */
-        czt -= dCy; /* Cy: normal force, up positive */
-        clt += dMx;
-        cmt += dMy;
-        cnt += dMz;
-    }
+    /* coefficients: tables + damping + damage deltas, body axes */
+    f16d_aero_coeffs c;
+    f16d_aero_build(p, x, &c);
+    const double cxt = c.CX, cyt = c.CY, czt = c.CZ, clt = c.Cl, cmt = c.Cm, cnt = c.Cn;
 
     /* forces (lbf) and moments about the reference point (ft lbf) */
     const double qs = air.qbar_psf * p->S_ft2;
@@ -276,12 +216,12 @@ void f16d_plant_rhs(const f16d_plant *p, const double *x, const double *u, int b
         out->Cl = clt;
         out->Cm = cmt;
         out->Cn = cnt;
-        out->dCy = dCy;
-        out->dCx = dCx;
-        out->dCz = dCz;
-        out->dMx = dMx;
-        out->dMy = dMy;
-        out->dMz = dMz;
+        out->dCy = c.dCy;
+        out->dCx = c.dCx;
+        out->dCz = c.dCz;
+        out->dMx = c.dMx;
+        out->dMy = c.dMy;
+        out->dMz = c.dMz;
         out->F_lbf[0] = Fa[0] + thrust;
         out->F_lbf[1] = Fa[1];
         out->F_lbf[2] = Fa[2];

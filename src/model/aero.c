@@ -1,0 +1,99 @@
+/*
+ * aero.c — the aerodynamic coefficients of the plant (the coefficient part
+ * of subroutine F of Stevens & Lewis, Appendix A):
+ *  - the tables at the surface positions, each scaled by its channel's
+ *    aerodynamic effectiveness (1 unless a consistent-physics section loss
+ *    removed part of the surface); elevator = mean of the stab halves, their
+ *    half difference rolls through the derivative below;
+ *  - the damping terms with the plant's b/2V and cbar/2V;
+ *  - the cached damage deltas, the specification's Russian-style names
+ *    mapped to body axes here, in one place (DESIGN 3):
+ *    CZ = -Cy, CX = -Cx, CY = Cz, Cl += Mx, Cm += My, Cn += Mz.
+ */
+#include "model/aero.h"
+
+#include "model/aero_tables.h"
+#include "model/units.h"
+
+/*
+ * Differential stabilator roll power. The book's aileron input stands for
+ * the whole roll channel, so the tables have no term for a difference of
+ * the stab halves. Strip estimate (docs/physics.md): the pitch power of
+ * both halves, dCm/d(el) = -0.0095 /deg = -0.5443 /rad (CM table, alpha 0,
+ * el -12..+12 deg), is a tail lift coefficient dCL_t/d(el) = -dCm/d(el) *
+ * cbar / l_t with the tail arm l_t = 4.5 m (stab sections' x = -4.5 m).
+ * Each half carries half of it at y_t = 1.6 m, so a differential
+ * deflection dd = (stab_left - stab_right)/2 gives
+ *   dCl = dCL_t * (y_t / b) * dd,  positive (right wing down) for dd > 0.
+ */
+#define DCM_DEL_PER_RAD (((-.121) - (.107)) / 24.0 * F16D_DEG_PER_RAD)
+#define TAIL_ARM_M 4.5
+#define TAIL_SPAN_POS_M 1.6
+const double f16d_cl_dstab_per_rad = -DCM_DEL_PER_RAD * (F16D_BASE_CBAR_FT * F16D_M_PER_FT) /
+                                     TAIL_ARM_M * TAIL_SPAN_POS_M /
+                                     (F16D_BASE_B_FT * F16D_M_PER_FT);
+
+void f16d_aero_build(const f16d_plant *p, const double *x, f16d_aero_coeffs *c)
+{
+    const double vt = x[X_VT], alpha = x[X_ALPHA], beta = x[X_BETA];
+    const double P = x[X_P], Q = x[X_Q], R = x[X_R];
+
+    /* surfaces: actuator states, scaled by their aerodynamic effectiveness */
+    const double sl = p->surf_eff[0] * x[X_STAB_L], sr = p->surf_eff[1] * x[X_STAB_R];
+    const double el_deg = 0.5 * (sl + sr) * F16D_DEG_PER_RAD;
+    const double dstab = 0.5 * (sl - sr);
+    const double ail_deg = p->surf_eff[2] * x[X_AIL] * F16D_DEG_PER_RAD;
+    const double rdr_deg = p->surf_eff[3] * x[X_RUD] * F16D_DEG_PER_RAD;
+    /* base coefficients from the tables */
+    const double alpha_deg = alpha * F16D_DEG_PER_RAD, beta_deg = beta * F16D_DEG_PER_RAD;
+    double cxt = f16d_cx(alpha_deg, el_deg);
+    double cyt = f16d_cy(beta_deg, ail_deg, rdr_deg);
+    double czt = f16d_cz(alpha_deg, beta_deg, el_deg);
+    const double dail = ail_deg / 20.0, drdr = rdr_deg / 30.0;
+    double clt = f16d_cl(alpha_deg, beta_deg) + f16d_dlda(alpha_deg, beta_deg) * dail +
+                 f16d_dldr(alpha_deg, beta_deg) * drdr + f16d_cl_dstab_per_rad * dstab;
+    double cmt = f16d_cm(alpha_deg, el_deg);
+    double cnt = f16d_cn(alpha_deg, beta_deg) + f16d_dnda(alpha_deg, beta_deg) * dail +
+                 f16d_dndr(alpha_deg, beta_deg) * drdr;
+
+    /* damping */
+    double d[9];
+    f16d_damp(alpha_deg, d);
+    const double tvt = 0.5 / vt, b2v = p->b_ft * tvt, cq = p->cbar_ft * Q * tvt;
+    cxt += cq * d[0];
+    cyt += b2v * (d[1] * R + d[2] * P);
+    czt += cq * d[3];
+    clt += b2v * (d[4] * R + d[5] * P);
+    cmt += cq * d[6];
+    cnt += b2v * (d[7] * R + d[8] * P);
+
+    /* damage deltas (specification names) mapped to body axes */
+    double dCy = 0.0, dCx = 0.0, dCz = 0.0, dMx = 0.0, dMy = 0.0, dMz = 0.0;
+    if (p->has_deltas) {
+        dCy = p->Cy_alpha * alpha;
+        dCx = p->Cx0;
+        dCz = p->Cz_beta * beta;
+        dMx = p->Mx_alpha * alpha;
+        dMy = p->My_alpha * alpha;
+        dMz = p->Mz0;
+        cxt -= dCx; /* Cx: axial, aft positive */
+        cyt += dCz; /* Cz: side force, right positive */
+        czt -= dCy; /* Cy: normal force, up positive */
+        clt += dMx;
+        cmt += dMy;
+        cnt += dMz;
+    }
+
+    c->CX = cxt;
+    c->CY = cyt;
+    c->CZ = czt;
+    c->Cl = clt;
+    c->Cm = cmt;
+    c->Cn = cnt;
+    c->dCy = dCy;
+    c->dCx = dCx;
+    c->dCz = dCz;
+    c->dMx = dMx;
+    c->dMy = dMy;
+    c->dMz = dMz;
+}
