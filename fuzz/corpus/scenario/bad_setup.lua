@@ -1,0 +1,1 @@
+{name = "bad", setup = function() return 42 end, expect = {{name = "e", check = function() error("boom") end}}}

@@ -1,0 +1,1 @@
+{dt = 0.02, integrator = "euler", controls = "legacy", physics = "consistent", reference_geometry = "base", constant_airspeed = true, xcg = 0.3, until_s = 0.04, every = 2, properties = {"aero/alpha-rad", "position/h-m"}, log = {}}
