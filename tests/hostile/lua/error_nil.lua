@@ -1,0 +1,2 @@
+-- error(nil): the message must still say something.
+error(nil)

@@ -1,0 +1,2 @@
+-- An error object that is a table whose __tostring itself raises.
+error(setmetatable({}, { __tostring = function() error("nested") end }))

@@ -1,0 +1,3 @@
+-- The string metatable's __index is the (reduced) string table: no dump.
+local mt = getmetatable("")
+mt.__index.dump(print)

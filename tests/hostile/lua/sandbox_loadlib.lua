@@ -1,0 +1,2 @@
+local f = package.loadlib("libc.so.6", "system")
+f("echo PWNED")

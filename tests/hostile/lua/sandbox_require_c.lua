@@ -1,0 +1,2 @@
+-- A C module through require: no C searchers in the sandbox.
+require "lpeg"

@@ -1,0 +1,3 @@
+-- One huge allocation request.
+local s = ("x"):rep(1 << 40)
+return #s

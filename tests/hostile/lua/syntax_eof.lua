@@ -1,0 +1,2 @@
+-- Unterminated function: the error is at <eof>.
+return { setup = function()

@@ -1,0 +1,12 @@
+# Hostile-input corpus (issue 6): every line of tests/hostile/cases.txt runs
+# one file through the CLI or the C loaders (hostile_load) and checks the
+# exit code, a message fragment, and that no output is left under its final
+# name after a failure. The 100 MB inputs are generated into the build dir.
+add_executable(f16d_hostile_load ${CMAKE_CURRENT_LIST_DIR}/hostile_load.c)
+target_link_libraries(f16d_hostile_load PRIVATE f16damage_static m)
+f16d_warnings(f16d_hostile_load)
+if(TARGET f16damage_cli)
+  add_test(NAME hostile_inputs COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/run.sh)
+  set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 600
+    ENVIRONMENT "F16DAMAGE=$<TARGET_FILE:f16damage_cli>;HOSTILE_LOAD=$<TARGET_FILE:f16d_hostile_load>;HOSTILE_DIR=${CMAKE_CURRENT_LIST_DIR};WORK=${PROJECT_BINARY_DIR}/hostile_work")
+endif()
