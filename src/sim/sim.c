@@ -493,6 +493,16 @@ static f16d_status step_once(f16d_sim *sim)
                              "state '%s' became non-finite in the step from t = %.6g s to %.6g s",
                              f16d_state_key(bad), t_prev, t_curr);
     }
+    /* The equations divide by Vt: a non-positive airspeed is a numerical
+     * blow-up, not a flight condition, whatever the envelope policy. */
+    if (!(sim->x[X_VT] > 0.0)) {
+        double v = sim->x[X_VT] * F16D_M_PER_FT;
+        memcpy(sim->x, x_prev, sizeof x_prev);
+        return f16d_sim_fail(sim, F16D_E_DIVERGED,
+                             "state 'airspeed_mps' became %.6g (not positive) in the step from "
+                             "t = %.6g s to %.6g s",
+                             v, t_prev, t_curr);
+    }
     /* phi and psi enter the equations only through sin and cos: keep them
      * in (-pi, pi] so logs read as attitudes, not as turns counted */
     wrap_angle(&sim->x[X_PHI]);
@@ -586,6 +596,12 @@ f16d_status f16d_sim_derivatives(f16d_sim *sim, const f16d_state *state,
     }
     f16d_plant_out po;
     f16d_plant_rhs(&sim->plant, x, u, bypass_actuators, xd, &po);
+    int bad = 0;
+    if (!f16d_state_internal_finite(xd, &bad))
+        return f16d_sim_fail(sim, F16D_E_DIVERGED,
+                             "derivative of '%s' is not finite at this state (outside the "
+                             "model's numerical range)",
+                             f16d_state_key(bad));
     f16d_state_rate_from_internal(xd, xdot);
     if (outputs)
         outputs_from_plant(&po, outputs);

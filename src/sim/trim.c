@@ -313,7 +313,7 @@ f16d_status f16d_sim_trim(f16d_sim *sim, const f16d_trim_request *req, f16d_trim
 
     /* a few starting points: low, moderate and high alpha */
     static const double alpha0[] = {0.05, 0.15, 0.3, 0.0};
-    double best_z[MAX_Z] = {0}, best_f = INFINITY;
+    double best_z[MAX_Z] = {0}, best_f = HUGE_VAL;
     int iterations = 0;
     for (size_t s = 0; s < sizeof alpha0 / sizeof alpha0[0] && !(best_f < 1e-9); s++) {
         double z[MAX_Z] = {0};
@@ -326,7 +326,7 @@ f16d_status f16d_sim_trim(f16d_sim *sim, const f16d_trim_request *req, f16d_trim
         z[i++] = 0.0;
         z[i++] = alpha0[s];
         z[i++] = 0.0;
-        double f = INFINITY;
+        double f = HUGE_VAL;
         st = levenberg_marquardt(&tp, z, &f, &iterations);
         if (st != F16D_OK)
             return st;

@@ -213,6 +213,13 @@ static void bad_arguments_should_return_errors(void **state)
     assert_int_equal(f16d_sim_set_control_vector(sim, 0.5, NULL, 4), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_sim_run_until(sim, NAN), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_sim_derivatives(sim, NULL, &c, 1, &s, NULL), F16D_E_INVALID_ARG);
+    /* finite but absurd: 1e300 m/s overflows the dynamic pressure */
+    bad = s;
+    bad.airspeed_mps = 1e300;
+    c.rudder_rad = 0.0;
+    f16d_state xd_bad;
+    assert_int_equal(f16d_sim_derivatives(sim, &bad, &c, 1, &xd_bad, NULL), F16D_E_DIVERGED);
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "not finite"));
     f16d_trim_request q = {3000.0, NAN, 0, 0, 0, 0};
     f16d_trim_result r;
     assert_int_equal(f16d_sim_trim(sim, &q, &r), F16D_E_INVALID_ARG);
