@@ -85,7 +85,7 @@ static void rm_tree(const char *dir)
 /* ------------------------------------------------------------ child */
 typedef struct child_result {
     int exited, status, signal;
-    double wall_s;
+    double wall_s, cpu_s; /* cpu: user + system of the tool and its workers */
     long maxrss_kib;
 } child_result;
 
@@ -118,6 +118,8 @@ static int run_child(const char *dir, char *const argv[], child_result *r)
     r->status = r->exited ? WEXITSTATUS(status) : -1;
     r->signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
     r->maxrss_kib = ru.ru_maxrss;
+    r->cpu_s = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+               (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
     return 0;
 }
 
@@ -137,6 +139,8 @@ static void show_output(const char *dir)
 
 typedef struct suite_fig {
     double wall_s, spread;
+    double cpu_s;      /* median CPU time (user + system) */
+    double load0, load1; /* 1-minute load average before and after */
     int runs;
     long maxrss_kib;
     char summary[520]; /* the tool's "# N cases: ..." line */
@@ -160,6 +164,18 @@ static void read_summary(const char *dir, char *buf, size_t n)
     fclose(f);
 }
 
+static double load_average(void)
+{
+    double l = -1.0;
+    FILE *f = fopen("/proc/loadavg", "r");
+    if (f) {
+        if (fscanf(f, "%lf", &l) != 1)
+            l = -1.0;
+        fclose(f);
+    }
+    return l;
+}
+
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -172,9 +188,12 @@ static int run_suite(const bench_opts *o, const char *dir, int jobs, int max_run
 {
     char jobs_s[16];
     snprintf(jobs_s, sizeof jobs_s, "%d", jobs);
-    char *argv[] = {(char *)o->cli_path, "test", "--jobs", jobs_s, "scen", NULL};
-    double v[SUITE_MAX_RUNS];
+    char cli[4096];
+    snprintf(cli, sizeof cli, "%s", o->cli_path); /* posix_spawn wants char *const[] */
+    char *argv[] = {cli, "test", "--jobs", jobs_s, "scen", NULL};
+    double v[SUITE_MAX_RUNS], c[SUITE_MAX_RUNS];
     memset(fig, 0, sizeof *fig);
+    fig->load0 = load_average();
     for (int n = 0; n < max_runs; n++) {
         child_result r;
         if (run_child(dir, argv, &r) != 0) {
@@ -194,6 +213,8 @@ static int run_suite(const bench_opts *o, const char *dir, int jobs, int max_run
             return 0;
         }
         v[n] = r.wall_s;
+        c[n] = r.cpu_s;
+        fig->load1 = load_average();
         read_summary(dir, fig->summary, sizeof fig->summary);
         if (r.maxrss_kib > fig->maxrss_kib)
             fig->maxrss_kib = r.maxrss_kib;
@@ -204,6 +225,9 @@ static int run_suite(const bench_opts *o, const char *dir, int jobs, int max_run
         int m = n + 1;
         fig->wall_s = m % 2 ? s[m / 2] : 0.5 * (s[m / 2 - 1] + s[m / 2]);
         fig->spread = (s[m - 1] - s[0]) / fig->wall_s;
+        memcpy(s, c, (size_t)m * sizeof *s);
+        qsort(s, (size_t)m, sizeof *s, cmp_double);
+        fig->cpu_s = m % 2 ? s[m / 2] : 0.5 * (s[m / 2 - 1] + s[m / 2]);
         if (m >= 3 && fig->spread < BENCH_SPREAD_OK)
             break;
     }
@@ -288,10 +312,18 @@ int bench_suite(const bench_opts *o)
         snprintf(buf, sizeof buf, "%.2fx", sp);
         bench_row_value("5c", "suite speed-up jobs 2 / jobs 1 (5a/5b)", buf, ">= 1.8x",
                         o->smoke ? BV_NONE : (sp >= 1.8 ? BV_PASS : BV_MISS));
-        bench_note("5: per step incl. process, Lua and trim overheads: %.0f ns (jobs 1), "
-                   "%.0f ns (jobs 2); peak RSS %ld KiB",
-                   f1.wall_s * 1e9 / (n5 * len5 / 0.01), f2.wall_s * 1e9 / (n5 * len5 / 0.01),
-                   f2.maxrss_kib);
+        const double steps = n5 * len5 / 0.01;
+        bench_note("5: wall per step, incl. processes, Lua, trim and the runner's per-step "
+                   "recording: %.0f ns (jobs 1), %.0f ns (jobs 2); CPU (user + system, tool "
+                   "and workers) per step: %.0f ns (jobs 1), %.0f ns (jobs 2); peak RSS %ld KiB",
+                   f1.wall_s * 1e9 / steps, f2.wall_s * 1e9 / steps, f1.cpu_s * 1e9 / steps,
+                   f2.cpu_s * 1e9 / steps, f2.maxrss_kib);
+        bench_note("5: 1-minute load average %.1f -> %.1f (jobs 1), %.1f -> %.1f (jobs 2) on "
+                   "%ld CPUs (the suite itself adds about its --jobs; more means other processes "
+                   "shared the CPUs during the wall times); jobs 2 CPU time / 2 = %.2f s is the wall time an idle machine would "
+                   "need at best",
+                   f1.load0, f1.load1, f2.load0, f2.load1, sysconf(_SC_NPROCESSORS_ONLN),
+                   f2.cpu_s / 2.0);
         bench_note("5 (jobs 2): %s", f2.summary);
     }
 

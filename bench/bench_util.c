@@ -222,7 +222,7 @@ typedef struct row {
 
 static row g_rows[MAX_ROWS];
 static int g_nrows;
-static char g_notes[MAX_NOTES][256];
+static char g_notes[MAX_NOTES][512];
 static int g_nnotes;
 
 static row *new_row(const char *id, const char *what, const char *target, bench_verdict v)
