@@ -22,9 +22,9 @@ extern bench_stat g_c_rk4_healthy; /* bench_core.c: 2a */
 #ifdef BENCH_NO_LUA
 int bench_lua(const bench_opts *o)
 {
-    static const char *const ids[] = {"3a", "3b", "3c", "3d", "3e", "3f"};
+    static const char *const ids[] = {"3a", "3b", "3c", "3d", "3e", "3f", "3g", "3h"};
     (void)o;
-    for (int i = 0; i < 6; i++)
+    for (int i = 0; i < 8; i++)
         bench_row_na(ids[i], "Lua-driven loop", "Lua engine not built", "");
     return 0;
 }
@@ -81,6 +81,29 @@ static const char CASE_ON_STEP[] =
     "  return cmd\n"
     "end)\n";
 
+/* The breakdown of 3b: the same controller reading a plain table (no
+ * state-view reads), and an on_step that only returns nil (the call). */
+static const char CASE_ON_STEP_PLAIN[] =
+    "local s = NEW()\n"
+    "local c0, a0 = TRIMC, TRIM.alpha_rad\n"
+    "local cmd = {}\n"
+    "local min, max = math.min, math.max\n"
+    "local v = {alpha_rad = a0, q_rps = 0, p_rps = 0, r_rps = 0, phi_rad = 0, airspeed_mps = 150}\n"
+    "s:on_step(function(_)\n"
+    "  local a, q, p, r, phi, vt = v.alpha_rad, v.q_rps, v.p_rps, v.r_rps, v.phi_rad,\n"
+    "                              v.airspeed_mps\n"
+    "  local e = c0.stab_left_rad - 0.5 * q - 0.1 * (a - a0)\n"
+    "  cmd.throttle = max(0, min(1, c0.throttle + 0.001 * (150 - vt)))\n"
+    "  cmd.stab_left_rad = e\n"
+    "  cmd.stab_right_rad = e\n"
+    "  cmd.aileron_rad = c0.aileron_rad - 0.2 * p - 0.1 * phi - 0.01 * r\n"
+    "  return cmd\n"
+    "end)\n";
+
+static const char CASE_ON_STEP_NIL[] =
+    "local s = NEW()\n"
+    "s:on_step(function(v) return nil end)\n";
+
 static const char CASE_WHEN[] =
     "local s = NEW()\n"
     "s:when(function(v) return v.alpha_rad > 1.2 end,\n"
@@ -119,8 +142,8 @@ static double lua_batch(void *ctx, uint64_t iters)
 
 static void all_na(const char *why)
 {
-    static const char *const ids[] = {"3a", "3b", "3c", "3d", "3e", "3f"};
-    for (int i = 0; i < 6; i++)
+    static const char *const ids[] = {"3a", "3b", "3c", "3d", "3e", "3f", "3g", "3h"};
+    for (int i = 0; i < 8; i++)
         bench_row_na(ids[i], "Lua-driven loop", why, "");
 }
 
@@ -177,14 +200,20 @@ int bench_lua(const bench_opts *o)
         f16d_lua_free(c.eng);
         return 0;
     }
-    static const char *const code[4] = {CASE_NONE, CASE_ON_STEP, CASE_WHEN, CASE_LOGIC};
-    static const char *const what[4] = {
-        "Lua loop RK4, no callbacks (sim:step)", "Lua loop + on_step (6 reads, 4 commands)",
-        "Lua loop + when trigger (never fires)", "Lua loop + control_logic on one surface"};
-    static const char *const ids[4] = {"3a", "3b", "3c", "3d"};
-    bench_stat st[4];
-    int have[4] = {0, 0, 0, 0};
-    for (int i = 0; i < 4; i++) {
+    enum { NCASE = 6 };
+    static const char *const code[NCASE] = {CASE_NONE, CASE_ON_STEP,       CASE_WHEN,
+                                            CASE_LOGIC, CASE_ON_STEP_PLAIN, CASE_ON_STEP_NIL};
+    static const char *const what[NCASE] = {
+        "Lua loop RK4, no callbacks (sim:step)",
+        "Lua loop + on_step (6 reads, 4 commands)",
+        "Lua loop + when trigger (never fires)",
+        "Lua loop + control_logic on one surface",
+        "  3b's controller reading a plain table (4 commands, no view reads)",
+        "  on_step returning nil (the call alone)"};
+    static const char *const ids[NCASE] = {"3a", "3b", "3c", "3d", "3g", "3h"};
+    bench_stat st[NCASE];
+    int have[NCASE] = {0};
+    for (int i = 0; i < NCASE; i++) {
         if (run_chunk(c.eng, code[i], "=bench_case") != 0 ||
             bench_measure(o, lua_batch, &c, o->smoke ? 2000u : 1000u, TARGET_MS, &st[i]) != 0) {
             bench_row_na(ids[i], what[i], "the script failed (see stderr)", "");
@@ -213,6 +242,13 @@ int bench_lua(const bench_opts *o)
                         o->smoke ? BV_NONE : (extra <= 500.0 ? BV_PASS : BV_MISS));
     } else {
         bench_row_na("3f", "on_step extra per step", "3a or 3b not measured", "<= 0.5 µs");
+    }
+    if (have[0] && have[1] && have[4] && have[5]) {
+        const double f = bench_fma_ns();
+        bench_note("3f split (from 3h, 3g, 3b): the on_step call %.0f ns, the controller and its "
+                   "4 commands %.0f ns, the 6 state-view reads %.0f ns per step",
+                   (st[5].ratio - st[0].ratio) * f, (st[4].ratio - st[5].ratio) * f,
+                   (st[1].ratio - st[4].ratio) * f);
     }
     if (lua_memory() != 0)
         bench_row_na("6b", "Lua engine memory", "the script failed", "");
