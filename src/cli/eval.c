@@ -179,7 +179,9 @@ int cli_eval(int argc, char **argv)
     st = f16d_sim_derivatives(sim, &s, &c, 1, &xd, NULL);
     if (st != F16D_OK) {
         cli_error("eval", "%s: %s", file, f16d_sim_errmsg(sim));
-        rc = cli_exit_for_status(st);
+        /* the state is the input: one outside the model's numerical range
+         * (non-finite derivatives) is bad input, not a runtime fault */
+        rc = st == F16D_E_DIVERGED ? 2 : cli_exit_for_status(st);
         f16d_sim_free(sim);
         goto done;
     }

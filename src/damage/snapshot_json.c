@@ -20,6 +20,9 @@
 #include "damage/damage_internal.h"
 #include "io/json_io.h"
 
+#define SNAPSHOT_FORMAT "f16damage-damage-state" /* the "format" this writer writes */
+#define SNAPSHOT_VERSION 1
+
 static const char *const KEYS6[] = {"xx", "yy", "zz", "xy", "xz", "yz", NULL};
 
 F16D_API f16d_status f16d_damage_snapshot_json(const f16d_damage *damage, char **json_out)
@@ -33,8 +36,8 @@ F16D_API f16d_status f16d_damage_snapshot_json(const f16d_damage *damage, char *
     root = cJSON_CreateObject();
     if (root == NULL)
         return F16D_E_NOMEM;
-    ok = cJSON_AddStringToObject(root, "format", "f16damage-damage-state") &&
-         f16d_json_add_number(root, "version", 1) &&
+    ok = cJSON_AddStringToObject(root, "format", SNAPSHOT_FORMAT) &&
+         f16d_json_add_number(root, "version", SNAPSHOT_VERSION) &&
          cJSON_AddStringToObject(root, "physics",
                                  damage->physics == F16D_PHYSICS_CONSISTENT ? "consistent"
                                                                             : "seed") &&
@@ -100,6 +103,23 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
         return f16d_dmg_fail(d, F16D_E_PARSE, "%s: expected a damage-state object", src);
     if ((st = f16d_json_check_fields(root, top, src, err, el)))
         return st;
+    /* format and version, when given, must be this writer's */
+    *where = cJSON_GetObjectItemCaseSensitive(root, "format");
+    buf[0] = '\0';
+    if ((st = f16d_json_get_string(root, "format", 0, src, buf, sizeof buf, err, el)))
+        return st;
+    if (*where && strcmp(buf, SNAPSHOT_FORMAT) != 0)
+        return f16d_dmg_fail(d, F16D_E_PARSE, "%s: field 'format': '%s' is not '%s'", src, buf,
+                             SNAPSHOT_FORMAT);
+    *where = cJSON_GetObjectItemCaseSensitive(root, "version");
+    double version = SNAPSHOT_VERSION;
+    if ((st = f16d_json_get_number(root, "version", 0, src, &version, err, el)))
+        return st;
+    if (version != SNAPSHOT_VERSION)
+        return f16d_dmg_fail(d, F16D_E_PARSE,
+                             "%s: field 'version': %g is not a version this library reads (%d)",
+                             src, version, SNAPSHOT_VERSION);
+    *where = NULL;
     if ((st = f16d_json_get_string(root, "physics", 0, src, buf, sizeof buf, err, el)))
         return st;
     if (cJSON_GetObjectItemCaseSensitive(root, "physics") != NULL) {
@@ -155,8 +175,11 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
         if (st != F16D_OK)
             return st;
         snprintf(ev.label, sizeof ev.label, "control_failures[%d]", k - 1);
-        if ((st = f16d_event_check(d, &ev)) != F16D_OK)
-            return st;
+        if ((st = f16d_event_check(d, &ev)) != F16D_OK) {
+            char msg[F16D_ERRMSG_MAX]; /* the check's message, under the file's name */
+            snprintf(msg, sizeof msg, "%s", d->errmsg);
+            return f16d_dmg_fail(d, st, "%s: %s", ctx, msg);
+        }
         s = f16d_surface_from_name(ev.control_failure.surface);
         for (j = 0; j < ps->n_ctl; j++)
             if (ps->ctl[j].surface == s)

@@ -139,6 +139,145 @@ f16d_status f16d_json_write_file(const char *path, const char *text, char *err, 
 
 /* ------------------------------------------------------------- parsing */
 
+/* Line and column (1-based) of byte offset off. */
+static void offset_position(const char *text, size_t off, unsigned *line, unsigned *col)
+{
+    unsigned l = 1, c = 1;
+    for (size_t i = 0; i < off; i++) {
+        if (text[i] == '\n') {
+            l++;
+            c = 1;
+        } else {
+            c++;
+        }
+    }
+    *line = l;
+    *col = c;
+}
+
+/* Offset of the first NUL byte or invalid UTF-8 sequence (overlong forms,
+ * surrogates and code points beyond U+10FFFF included), or len. */
+static size_t first_invalid_byte(const char *text, size_t len)
+{
+    const unsigned char *t = (const unsigned char *)text;
+    size_t i = 0;
+    while (i < len) {
+        unsigned c = t[i];
+        size_t n;
+        unsigned cp, min;
+        if (c == 0)
+            return i;
+        if (c < 0x80) {
+            i++;
+            continue;
+        }
+        if ((c & 0xe0) == 0xc0) {
+            n = 1, cp = c & 0x1f, min = 0x80;
+        } else if ((c & 0xf0) == 0xe0) {
+            n = 2, cp = c & 0x0f, min = 0x800;
+        } else if ((c & 0xf8) == 0xf0) {
+            n = 3, cp = c & 0x07, min = 0x10000;
+        } else {
+            return i;
+        }
+        for (size_t k = 1; k <= n; k++) {
+            if (i + k >= len || (t[i + k] & 0xc0) != 0x80)
+                return i;
+            cp = (cp << 6) | (t[i + k] & 0x3fu);
+        }
+        if (cp < min || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
+            return i;
+        i += n + 1;
+    }
+    return len;
+}
+
+static int compare_keys(const void *a, const void *b)
+{
+    const cJSON *x = *(const cJSON *const *)a, *y = *(const cJSON *const *)b;
+    return strcmp(x->string ? x->string : "", y->string ? y->string : "");
+}
+
+/* Of two siblings, the one further on in the text. */
+static const cJSON *later_sibling(const cJSON *a, const cJSON *b)
+{
+    for (const cJSON *c = a; c; c = c->next)
+        if (c == b)
+            return b;
+    return a;
+}
+
+/* A duplicate key anywhere in the tree (depth-first); NULL if none. The
+ * caller's loaders read the first one and would silently ignore the rest. */
+static const cJSON *find_duplicate_key(const cJSON *node, int *nomem)
+{
+    for (; node; node = node->next) {
+        if (cJSON_IsObject(node) && node->child) {
+            size_t n = 0, k = 0;
+            for (const cJSON *c = node->child; c; c = c->next)
+                n++;
+            if (n > 1) {
+                const cJSON **keys = malloc(n * sizeof *keys);
+                if (!keys) {
+                    *nomem = 1;
+                    return NULL;
+                }
+                for (const cJSON *c = node->child; c; c = c->next)
+                    keys[k++] = c;
+                qsort(keys, n, sizeof *keys, compare_keys);
+                const cJSON *dup = NULL;
+                for (k = 1; k < n && !dup; k++)
+                    if (compare_keys(&keys[k - 1], &keys[k]) == 0)
+                        dup = later_sibling(keys[k - 1], keys[k]);
+                free(keys);
+                if (dup)
+                    return dup;
+            }
+        }
+        if (node->child) {
+            const cJSON *d = find_duplicate_key(node->child, nomem);
+            if (d || *nomem)
+                return d;
+        }
+    }
+    return NULL;
+}
+
+/* After a successful parse: nothing but whitespace may follow the value,
+ * and no object may repeat a key. */
+static f16d_status check_tail_and_keys(const char *text, size_t len, const char *end,
+                                       const char *src, const cJSON *root, char *err,
+                                       size_t err_len)
+{
+    size_t off = end && end >= text ? (size_t)(end - text) : len;
+    while (off < len && (text[off] == ' ' || text[off] == '\t' || text[off] == '\n' ||
+                         text[off] == '\r'))
+        off++;
+    if (off < len) {
+        unsigned line, col;
+        offset_position(text, off, &line, &col);
+        f16d_json_errf(err, err_len, "%s:%u:%u: unexpected text after the JSON value", src, line,
+                       col);
+        return F16D_E_PARSE;
+    }
+    int nomem = 0;
+    const cJSON *dup = find_duplicate_key(root, &nomem);
+    if (nomem) {
+        f16d_json_errf(err, err_len, "%s: out of memory", src);
+        return F16D_E_NOMEM;
+    }
+    if (dup) {
+        unsigned line = 0, col = 0;
+        if (f16d_json_position(text, len, root, dup, &line, &col))
+            f16d_json_errf(err, err_len, "%s:%u:%u: duplicate key '%s'", src, line, col,
+                           dup->string);
+        else
+            f16d_json_errf(err, err_len, "%s: duplicate key '%s'", src, dup->string);
+        return F16D_E_PARSE;
+    }
+    return F16D_OK;
+}
+
 f16d_status f16d_json_parse(const char *text, size_t len, const char *source, cJSON **out,
                             char *err, size_t err_len)
 {
@@ -155,7 +294,26 @@ f16d_status f16d_json_parse(const char *text, size_t len, const char *source, cJ
                        (size_t)F16D_JSON_MAX_BYTES);
         return F16D_E_PARSE;
     }
+    size_t bad_at;
+    if ((bad_at = first_invalid_byte(text, len)) < len) {
+        unsigned line, col;
+        offset_position(text, bad_at, &line, &col);
+        if (text[bad_at] == '\0')
+            f16d_json_errf(err, err_len, "%s:%u:%u: NUL byte in the JSON text", src, line, col);
+        else
+            f16d_json_errf(err, err_len,
+                           "%s:%u:%u: invalid UTF-8 (byte 0x%02x); JSON text must be UTF-8", src,
+                           line, col, (unsigned)(unsigned char)text[bad_at]);
+        return F16D_E_PARSE;
+    }
     root = cJSON_ParseWithLengthOpts(text, len, &end, 0);
+    if (root != NULL) {
+        f16d_status vst = check_tail_and_keys(text, len, end, src, root, err, err_len);
+        if (vst != F16D_OK) {
+            cJSON_Delete(root);
+            return vst;
+        }
+    }
     if (root == NULL) {
         /* Locate the failure: cJSON reports where it stopped. */
         size_t off = (end != NULL && end >= text) ? (size_t)(end - text) : 0, i;
@@ -173,7 +331,7 @@ f16d_status f16d_json_parse(const char *text, size_t len, const char *source, cJ
             }
         }
         for (i = off; i < len && k + 1 < sizeof near && text[i] != '\n' && text[i] != '\0'; i++)
-            near[k++] = text[i];
+            near[k++] = (text[i] >= 0x20 && text[i] < 0x7f) ? text[i] : '?'; /* printable only */
         near[k] = '\0';
         if (k == 0)
             f16d_json_errf(err, err_len, "%s:%u:%u: JSON syntax error at end of input", src,
