@@ -46,19 +46,18 @@ void f16d_aero_build(const f16d_plant *p, const double *x, f16d_aero_coeffs *c)
     const double rdr_deg = p->surf_eff[3] * x[X_RUD] * F16D_DEG_PER_RAD;
     /* base coefficients from the tables */
     const double alpha_deg = alpha * F16D_DEG_PER_RAD, beta_deg = beta * F16D_DEG_PER_RAD;
-    double cxt = f16d_cx(alpha_deg, el_deg);
-    double cyt = f16d_cy(beta_deg, ail_deg, rdr_deg);
-    double czt = f16d_cz(alpha_deg, beta_deg, el_deg);
+    f16d_table_values tv;
+    f16d_aero_tables_eval(alpha_deg, beta_deg, el_deg, ail_deg, rdr_deg, &tv);
+    double cxt = tv.cx;
+    double cyt = tv.cy;
+    double czt = tv.cz;
     const double dail = ail_deg / 20.0, drdr = rdr_deg / 30.0;
-    double clt = f16d_cl(alpha_deg, beta_deg) + f16d_dlda(alpha_deg, beta_deg) * dail +
-                 f16d_dldr(alpha_deg, beta_deg) * drdr + f16d_cl_dstab_per_rad * dstab;
-    double cmt = f16d_cm(alpha_deg, el_deg);
-    double cnt = f16d_cn(alpha_deg, beta_deg) + f16d_dnda(alpha_deg, beta_deg) * dail +
-                 f16d_dndr(alpha_deg, beta_deg) * drdr;
+    double clt = tv.cl + tv.dlda * dail + tv.dldr * drdr + f16d_cl_dstab_per_rad * dstab;
+    double cmt = tv.cm;
+    double cnt = tv.cn + tv.dnda * dail + tv.dndr * drdr;
 
     /* damping */
-    double d[9];
-    f16d_damp(alpha_deg, d);
+    const double *d = tv.damp;
     const double tvt = 0.5 / vt, b2v = p->b_ft * tvt, cq = p->cbar_ft * Q * tvt;
     cxt += cq * d[0];
     cyt += b2v * (d[1] * R + d[2] * P);

@@ -39,9 +39,11 @@ typedef struct {
 /* s: argument in breakpoint units; lo/hi: first and last breakpoint. */
 static inline cell locate(double s, int lo, int hi)
 {
-    /* fmax/fmin also turn NaN into a finite bound, so the cast is defined */
-    const double span = 1.0e6;
-    s = fmin(fmax(s, (double)lo - span), (double)hi + span);
+    /* clamp far outside the grid so the cast is defined; the comparisons
+     * also turn NaN into a finite bound (and, unlike fmin/fmax, inline) */
+    const double span = 1.0e6, a = (double)lo - span, b = (double)hi + span;
+    s = s > a ? s : a;
+    s = s < b ? s : b;
     int k = (int)(s - (double)lo + span) - (int)span; /* floor(s) - lo */
     k = k < 0 ? 0 : k;
     k = k > hi - lo - 1 ? hi - lo - 1 : k;
@@ -248,4 +250,30 @@ double f16d_dnda(double alpha_deg, double beta_deg)
 double f16d_dndr(double alpha_deg, double beta_deg)
 {
     return control_table(DNDR, alpha_deg, beta_deg);
+}
+
+/* ------------------------------------------------------------------ */
+/* All lookups of one evaluation, sharing the cells                    */
+/* ------------------------------------------------------------------ */
+void f16d_aero_tables_eval(double alpha_deg, double beta_deg, double el_deg, double ail_deg,
+                           double rdr_deg, f16d_table_values *v)
+{
+    const cell a = alpha_cell(alpha_deg);
+    const cell e = locate(el_deg / 12.0, -2, 2);
+    const cell babs = locate(0.2 * fabs(beta_deg), 0, 6);
+    const cell bsgn = locate(0.1 * beta_deg, -3, 3);
+    v->cx = lerp2(CX, a, e);
+    v->cy = f16d_cy(beta_deg, ail_deg, rdr_deg);
+    const double b = beta_deg / 57.3;
+    v->cz = lerp1(CZ, a) * (1.0 - b * b) - .19 * (el_deg / 25.0);
+    v->cm = lerp2(CM, a, e);
+    const double cl = lerp2(CL, a, babs), cn = lerp2(CN, a, babs);
+    v->cl = beta_deg < 0.0 ? -cl : cl;
+    v->cn = beta_deg < 0.0 ? -cn : cn;
+    v->dlda = lerp2(DLDA, a, bsgn);
+    v->dldr = lerp2(DLDR, a, bsgn);
+    v->dnda = lerp2(DNDA, a, bsgn);
+    v->dndr = lerp2(DNDR, a, bsgn);
+    for (int i = 0; i < 9; i++)
+        v->damp[i] = lerp1(DAMP[i], a);
 }

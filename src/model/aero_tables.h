@@ -20,4 +20,16 @@ double f16d_dldr(double alpha_deg, double beta_deg);
 double f16d_dnda(double alpha_deg, double beta_deg);
 double f16d_dndr(double alpha_deg, double beta_deg);
 
+/* Every table value of one plant evaluation at once; the breakpoint cells
+ * of alpha, beta and the elevator are found once and shared. Identical to
+ * calling the functions above one by one. */
+typedef struct f16d_table_values {
+    double cx, cy, cz, cm, cl, cn;
+    double dlda, dldr, dnda, dndr;
+    double damp[9]; /* CXq, CYr, CYp, CZq, Clr, Clp, Cmq, Cnr, Cnp */
+} f16d_table_values;
+
+void f16d_aero_tables_eval(double alpha_deg, double beta_deg, double el_deg, double ail_deg,
+                           double rdr_deg, f16d_table_values *v);
+
 #endif

@@ -69,6 +69,29 @@ static void atmosphere_and_engine_should_match_reference(void **state)
     assert_close(f16d_thrust_lbf(0.0, 10000.0, 0.6), -710.0, 1e-12);
 }
 
+/* The batched lookup gives exactly the single lookups, over a grid that
+ * covers interpolation, breakpoints and extrapolation in every argument. */
+static void batched_lookup_should_equal_single_lookups(void **state)
+{
+    (void)state;
+    for (double a = -17.0; a <= 52.0; a += 2.3) {
+        for (double b = -37.0; b <= 37.0; b += 3.7) {
+            for (double e = -29.0; e <= 29.0; e += 7.25) {
+                f16d_table_values v;
+                f16d_aero_tables_eval(a, b, e, 0.5 * e, -e, &v);
+                assert_true(v.cx == f16d_cx(a, e) && v.cm == f16d_cm(a, e));
+                assert_true(v.cz == f16d_cz(a, b, e) && v.cy == f16d_cy(b, 0.5 * e, -e));
+                assert_true(v.cl == f16d_cl(a, b) && v.cn == f16d_cn(a, b));
+                assert_true(v.dlda == f16d_dlda(a, b) && v.dldr == f16d_dldr(a, b));
+                assert_true(v.dnda == f16d_dnda(a, b) && v.dndr == f16d_dndr(a, b));
+                double d[9];
+                f16d_damp(a, d);
+                assert_memory_equal(d, v.damp, sizeof d);
+            }
+        }
+    }
+}
+
 /* Published derivatives (Table 3.5-2), book units. */
 static void check_case_derivatives_should_match_the_book(void **state)
 {
@@ -173,6 +196,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(tables_should_match_reference_intermediates),
         cmocka_unit_test(atmosphere_and_engine_should_match_reference),
+        cmocka_unit_test(batched_lookup_should_equal_single_lookups),
         cmocka_unit_test(check_case_derivatives_should_match_the_book),
         cmocka_unit_test(moments_should_include_the_xcg_transfer),
         cmocka_unit_test(differential_stab_should_roll_right_for_left_down),
