@@ -107,6 +107,10 @@ struct f16d_damage {
     /* --- profile, injected events, log --- */
     f16d_pending *prof;
     size_t n_prof, cap_prof;
+    /* Quiet-step shortcut: no unfired profile event has a time in
+     * (scan_from_s, next_due_s); valid only while next_due_valid. */
+    double scan_from_s, next_due_s;
+    int next_due_valid;
     f16d_pending *inj;
     size_t n_inj, cap_inj;
     f16d_event_log_entry *log;

@@ -53,6 +53,7 @@ F16D_API f16d_status f16d_damage_schedule(f16d_damage *damage, const f16d_event 
 {
     if (damage == NULL)
         return F16D_E_INVALID_ARG;
+    damage->next_due_valid = 0;
     return append(damage, &damage->prof, &damage->n_prof, &damage->cap_prof, event, "schedule");
 }
 
@@ -87,6 +88,7 @@ F16D_API void f16d_damage_clear_profile(f16d_damage *damage)
     }
     damage->n_prof = 0;
     damage->n_inj = 0;
+    damage->next_due_valid = 0;
 }
 
 f16d_status f16d_dmg_set_profile(f16d_damage *d, const f16d_event *events, size_t n)
@@ -113,6 +115,7 @@ f16d_status f16d_dmg_set_profile(f16d_damage *d, const f16d_event *events, size_
     d->prof = p;
     d->n_prof = n;
     d->cap_prof = cap;
+    d->next_due_valid = 0;
     return F16D_OK;
 }
 
@@ -144,6 +147,23 @@ static void fire(f16d_damage *d, const f16d_event *ev, double t_log)
         d->cb(d->cb_user, &d->log[d->n_log - 1]);
 }
 
+/* After a full scan of a window starting at t_prev: an event at or before
+ * t_prev can fire only in a window starting earlier, so the next window
+ * starting at or after t_prev needs a scan only once it reaches the
+ * earliest unfired time beyond t_prev. */
+static void note_next_due(f16d_damage *d, double t_prev_s)
+{
+    double next = HUGE_VAL;
+    for (size_t i = 0; i < d->n_prof; i++) {
+        const f16d_pending *p = &d->prof[i];
+        if (!p->fired && p->ev.trigger_time_s > t_prev_s && p->ev.trigger_time_s < next)
+            next = p->ev.trigger_time_s;
+    }
+    d->scan_from_s = t_prev_s;
+    d->next_due_s = next;
+    d->next_due_valid = 1;
+}
+
 F16D_API f16d_status f16d_damage_update(f16d_damage *damage, double t_prev_s, double t_curr_s,
                                         int *n_fired)
 {
@@ -159,6 +179,14 @@ F16D_API f16d_status f16d_damage_update(f16d_damage *damage, double t_prev_s, do
                              t_curr_s);
     n_prof = damage->n_prof;
     n_inj = damage->n_inj;
+    /* O(1) for a quiet step: no injected event and the next unfired
+     * scheduled one lies beyond the window (see note_next_due). */
+    if (n_inj == 0 && damage->next_due_valid && t_prev_s >= damage->scan_from_s &&
+        t_curr_s < damage->next_due_s) {
+        if (n_fired != NULL)
+            *n_fired = 0;
+        return F16D_OK;
+    }
     for (i = 0; i < n_prof; i++) {
         const f16d_pending *p = &damage->prof[i];
         if (!p->fired && t_prev_s < p->ev.trigger_time_s && p->ev.trigger_time_s <= t_curr_s)
@@ -169,6 +197,7 @@ F16D_API f16d_status f16d_damage_update(f16d_damage *damage, double t_prev_s, do
             due++;
     if (due == 0) {
         /* E_k empty: nothing is touched (bit-identity with no damage). */
+        note_next_due(damage, t_prev_s);
         if (n_fired != NULL)
             *n_fired = 0;
         return F16D_OK;
@@ -198,6 +227,7 @@ F16D_API f16d_status f16d_damage_update(f16d_damage *damage, double t_prev_s, do
             damage->inj[keep++] = damage->inj[i];
     damage->n_inj = keep;
     damage->in_update = 0;
+    note_next_due(damage, t_prev_s);
 
     f16d_dmg_recompute(damage);
     if (n_fired != NULL)
@@ -237,6 +267,7 @@ F16D_API void f16d_damage_reset(f16d_damage *damage)
     f16d_dmg_clear_state(damage);
     for (i = 0; i < damage->n_prof; i++)
         damage->prof[i].fired = 0;
+    damage->next_due_valid = 0;
     damage->n_inj = 0;
     damage->n_log = 0;
     f16d_dmg_recompute(damage);

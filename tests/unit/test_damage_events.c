@@ -32,6 +32,32 @@ static void event_at_window_end_fires_once(void **st)
     f16d_damage_free(d);
 }
 
+/* The manager skips the profile scan on quiet steps; the shortcut must not
+ * change which windows fire: an event scheduled during quiet steps, one
+ * scheduled in the past (it never fires going forward, as the window rule
+ * says), and a window that goes back in time (a host rewinding). */
+static void quiet_step_shortcut_keeps_the_window_rule(void **st)
+{
+    f16d_damage *d = new_damage();
+    f16d_event a = ev_loss(2.0, "left_tip", 0.5), b = ev_loss(0.5, "right_tip", 0.5);
+    f16d_event c = ev_loss(3.0, "left_mid", 0.25);
+    (void)st;
+    assert_int_equal(f16d_damage_schedule(d, &a), F16D_OK);
+    for (double t = 0.0; t < 1.5; t += 0.25)
+        assert_int_equal(run_window(d, t, t + 0.25), 0);
+    /* scheduled after quiet steps: c in the future, b already in the past */
+    assert_int_equal(f16d_damage_schedule(d, &c), F16D_OK);
+    assert_int_equal(f16d_damage_schedule(d, &b), F16D_OK);
+    assert_int_equal(run_window(d, 1.5, 1.75), 0);
+    assert_int_equal(run_window(d, 1.75, 2.0), 1); /* a */
+    assert_int_equal(run_window(d, 2.0, 2.75), 0);
+    assert_int_equal(run_window(d, 2.75, 3.0), 1); /* c */
+    assert_int_equal(run_window(d, 3.0, 10.0), 0); /* b at 0.5 lies behind */
+    assert_int_equal(run_window(d, 0.25, 0.5), 1); /* rewound: b's window */
+    assert_int_equal(f16d_damage_log_count(d), 3);
+    f16d_damage_free(d);
+}
+
 static void two_events_in_one_window_apply_in_insertion_order(void **st)
 {
     f16d_damage *d = new_damage();
@@ -283,6 +309,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(event_at_window_end_fires_once),
+        cmocka_unit_test(quiet_step_shortcut_keeps_the_window_rule),
         cmocka_unit_test(two_events_in_one_window_apply_in_insertion_order),
         cmocka_unit_test(loss_fractions_never_decrease),
         cmocka_unit_test(injected_events_fire_once_after_scheduled),
