@@ -11,7 +11,6 @@ endif()
 
 option(F16D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(F16D_WERROR "Treat warnings as errors (CI)" OFF)
-option(F16D_FUZZ "Build libFuzzer targets (clang only)" OFF)
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
@@ -65,6 +64,12 @@ if(F16D_CLI_SOURCES)
   set_target_properties(f16damage_cli PROPERTIES OUTPUT_NAME f16damage)
   target_link_libraries(f16damage_cli PRIVATE f16damage_static f16d::edit)
   f16d_warnings(f16damage_cli)
+endif()
+
+# ---------------------------------------------------------------- bench
+option(F16D_BENCH "Build the benchmark harness (bench/; bench/run drives it)" OFF)
+if(F16D_BENCH)
+  add_subdirectory(bench)
 endif()
 
 # ---------------------------------------------------------------- examples
