@@ -153,7 +153,7 @@ int cli_trim(int argc, char **argv)
                res.limit);
     }
     if (st != F16D_OK) {
-        cli_error("trim", "%s%s%s", f16d_strerror(st), res.limit[0] ? ": " : "", res.limit);
+        cli_error("trim", "%s", f16d_sim_errmsg(sim)); /* names the limit or the stuck surfaces */
         rc = CLI_FAULT;
     }
     f16d_sim_free(sim);

@@ -280,6 +280,36 @@ static int check_limits(const trim_problem *tp, const double *u, double alpha, c
     return 0;
 }
 
+/* "; not under command: stab_left (jam at 0 rad), ..." for the surfaces a
+ * failure holds, or "" (the usual reason a damaged trim cannot close). */
+static void surfaces_not_commanded(const f16d_damage *dmg, char *buf, size_t len)
+{
+    size_t used = 0, n = f16d_damage_control_failure_count(dmg);
+    buf[0] = '\0';
+    for (size_t i = 0; i < n && used + 1 < len; i++) {
+        f16d_control_failure_info cf;
+        if (f16d_damage_control_failure(dmg, i, &cf) != F16D_OK || cf.is_custom)
+            continue;
+        const char *mode = NULL;
+        char jam[48] = "";
+        if (cf.mode == F16D_FAILURE_JAM) {
+            snprintf(jam, sizeof jam, "jam at %.4g rad", cf.jam_position_rad);
+            mode = jam;
+        } else if (cf.mode == F16D_FAILURE_LOST) {
+            mode = "lost";
+        } else if (cf.mode == F16D_FAILURE_FREE_FLOATING) {
+            mode = "free_floating";
+        }
+        if (!mode)
+            continue;
+        int w = snprintf(buf + used, len - used, "%s%s (%s)",
+                         used == 0 ? "; not under command: " : ", ", cf.surface, mode);
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+}
+
 f16d_status f16d_sim_trim(f16d_sim *sim, const f16d_trim_request *req, f16d_trim_result *res)
 {
     if (!sim)
@@ -348,7 +378,9 @@ f16d_status f16d_sim_trim(f16d_sim *sim, const f16d_trim_request *req, f16d_trim
         res->status = F16D_E_TRIM_NO_CONVERGENCE;
         snprintf(res->limit, sizeof res->limit, "residual %.3g after %d iterations", best_f,
                  iterations);
-        return f16d_sim_fail(sim, res->status, "trim did not converge: %s", res->limit);
+        char stuck[256];
+        surfaces_not_commanded(sim->damage, stuck, sizeof stuck);
+        return f16d_sim_fail(sim, res->status, "trim did not converge: %s%s", res->limit, stuck);
     }
     if (check_limits(&tp, u, x[X_ALPHA], res->limit, sizeof res->limit)) {
         res->status = F16D_E_TRIM_LIMIT;
