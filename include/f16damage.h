@@ -303,6 +303,12 @@ F16D_API void f16d_random_spec_default(f16d_random_spec *spec);
  *  the built-in failures of the same channel in insertion order. */
 F16D_API f16d_status f16d_damage_add_control_logic(f16d_damage *damage, const char *surface,
                                                    f16d_control_logic_fn fn, void *user);
+/** Removes every scripted control-logic entry (the built-in failures stay,
+ *  in their order), so no fn/user pointer given to add_control_logic is
+ *  called or kept any more: call it before freeing what `user` points to
+ *  when the handle lives on (f16d_damage_reset keeps the logic). Not
+ *  allowed from an event callback (sets the error, changes nothing). */
+F16D_API void f16d_damage_clear_control_logic(f16d_damage *damage);
 
 /* --- the manager --- */
 /** Fires every event with t_prev < t_e <= t_curr (scheduled, then due

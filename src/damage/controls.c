@@ -158,3 +158,20 @@ F16D_API f16d_status f16d_damage_add_control_logic(f16d_damage *damage, const ch
     damage->ctl[damage->n_ctl++] = e;
     return F16D_OK;
 }
+
+F16D_API void f16d_damage_clear_control_logic(f16d_damage *damage)
+{
+    size_t i, j = 0;
+    if (damage == NULL)
+        return;
+    if (damage->in_update) {
+        (void)f16d_dmg_fail(damage, F16D_E_STATE,
+                            "clear_control_logic: not allowed from an event callback");
+        return;
+    }
+    /* Keeps the built-in failures, in their order. */
+    for (i = 0; i < damage->n_ctl; i++)
+        if (damage->ctl[i].fn == NULL)
+            damage->ctl[j++] = damage->ctl[i];
+    damage->n_ctl = j;
+}

@@ -2,8 +2,8 @@
  * test_damage_controls.c — the control-failure mapping u_cmd -> u_eff:
  * every mode, one failure per surface (a later one replaces it and moves
  * to the end), composition in insertion order on a shared channel, both
- * vector layouts, scripted control logic, the consistent variant's
- * half-channel ailerons and surface effectiveness.
+ * vector layouts, scripted control logic (and clearing it), the
+ * consistent variant's half-channel ailerons and surface effectiveness.
  */
 #include "damage_fixtures.h"
 #include "damage/damage_effects.h"
@@ -166,6 +166,35 @@ static void scripted_logic_composes_in_order(void **st)
     f16d_damage_free(d);
 }
 
+static void clear_control_logic_keeps_builtin_failures(void **st)
+{
+    f16d_damage *d = new_damage();
+    double u[4];
+    int calls = 0;
+    (void)st;
+    assert_int_equal(f16d_damage_add_control_logic(d, "rudder", doubler, &calls), F16D_OK);
+    apply_now(d, ev_fail(1.0, "rudder", F16D_FAILURE_EFFICIENCY_LOSS, 0.0, 0.5));
+    assert_int_equal(f16d_damage_add_control_logic(d, "aileron_left", failing, NULL), F16D_OK);
+    assert_int_equal(f16d_damage_control_failure_count(d), 3);
+    f16d_damage_clear_control_logic(d);
+    assert_int_equal(f16d_damage_control_failure_count(d), 1);
+    {
+        f16d_control_failure_info ci;
+        assert_int_equal(f16d_damage_control_failure(d, 0, &ci), F16D_OK);
+        assert_false(ci.is_custom);
+        assert_string_equal(ci.surface, "rudder");
+    }
+    map4(d, u); /* neither function is called any more */
+    assert_int_equal(calls, 0);
+    assert_true(u[3] == 0.5 * -0.2);
+    f16d_damage_clear_control_logic(d); /* nothing left to remove: a no-op */
+    assert_int_equal(f16d_damage_control_failure_count(d), 1);
+    f16d_damage_reset(d);
+    assert_int_equal(f16d_damage_control_failure_count(d), 0);
+    f16d_damage_clear_control_logic(NULL);
+    f16d_damage_free(d);
+}
+
 static void consistent_ailerons_carry_half_the_channel(void **st)
 {
     f16d_damage *d = new_damage();
@@ -217,6 +246,7 @@ int main(void)
         cmocka_unit_test(legacy_three_vector),
         cmocka_unit_test(in_place_and_bad_arguments),
         cmocka_unit_test(scripted_logic_composes_in_order),
+        cmocka_unit_test(clear_control_logic_keeps_builtin_failures),
         cmocka_unit_test(consistent_ailerons_carry_half_the_channel),
         cmocka_unit_test(surface_effectiveness_from_section_loss),
     };
