@@ -76,8 +76,11 @@ F16D_API f16d_status f16d_lua_set_dt(f16d_lua *eng, double dt_s);
 /** Overrides the scenario's run length (until_s; 0 = no override). */
 F16D_API f16d_status f16d_lua_set_until(f16d_lua *eng, double until_s);
 /** Where run_scenario writes its CSV log and JSON summary (NULL = the
- *  scenario's own choice, or nothing). Both are written atomically; a
- *  failed run leaves "<path>.incomplete" instead. */
+ *  scenario's own choice, or nothing). Both are written atomically (temp
+ *  file beside the final name, every write checked, fsync, rename); a
+ *  failed or interrupted run, or a failed write (ENOSPC, unwritable
+ *  directory: the message names the path and strerror), leaves
+ *  "<path>.incomplete" and nothing under the final name. */
 F16D_API f16d_status f16d_lua_set_outputs(f16d_lua *eng, const char *csv_path,
                                           const char *json_path);
 
@@ -122,7 +125,9 @@ F16D_API f16d_status f16d_lua_repl_eval(f16d_lua *eng, const char *input, char *
                                         int *incomplete);
 
 /** Async-signal-safe: makes the running script stop at the next VM
- *  instruction with "interrupted" (a SIGINT handler may call it). */
+ *  instruction (or the next block of C steps) with "interrupted at t =
+ *  <sim time reached> s" ("interrupted" when no step ran in that call); a
+ *  SIGINT handler may call it. Outputs of the run are left *.incomplete. */
 F16D_API void f16d_lua_interrupt(f16d_lua *eng);
 
 /* ===================================================================== */

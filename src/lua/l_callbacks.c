@@ -36,13 +36,25 @@ int l_callbacks_active(const l_sim *s)
 
 /* ---------------------------------------------------------- engine-side calls */
 /* Calls the function below nargs arguments under pcall; on failure stores
- * "what: message" for l_sim_raise and returns 0. */
-static int protected_call(lua_State *L, l_sim *s, int nargs, int nres, const char *what)
+ * "what(arg): message" ("what: message" when arg is NULL) for l_sim_raise
+ * and returns 0. The name is formatted only then. */
+static void callback_name(char *buf, size_t n, const char *what, const char *arg)
+{
+    if (arg)
+        snprintf(buf, n, "%s(%s)", what, arg);
+    else
+        snprintf(buf, n, "%s", what);
+}
+
+static int protected_call(lua_State *L, l_sim *s, int nargs, int nres, const char *what,
+                          const char *arg)
 {
     int rc = lua_pcall(L, nargs, nres, 0);
     if (rc != LUA_OK) {
+        char name[96];
         const char *m = lua_tostring(L, -1);
-        snprintf(s->cb_err, sizeof s->cb_err, "%s: %s", what, m ? m : "(non-string error)");
+        callback_name(name, sizeof name, what, arg);
+        snprintf(s->cb_err, sizeof s->cb_err, "%s: %s", name, m ? m : "(non-string error)");
         s->cb_err_set = 1;
         lua_pop(L, 1);
         return 0;
@@ -55,25 +67,25 @@ static f16d_status logic_fn(void *user, double t_s, int channel, double u_in, do
     l_logic *lg = (l_logic *)user;
     l_sim *s = lg->owner;
     lua_State *L;
-    char what[96];
     (void)channel;
     if (!s || s->closed || s->cb_err_set)
         return F16D_E_CALLBACK;
     L = s->L;
     if (!lua_checkstack(L, 8))
         return F16D_E_NOMEM;
-    snprintf(what, sizeof what, "control_logic(%s)", lg->surface);
     lua_rawgeti(L, LUA_REGISTRYINDEX, lg->fn_ref);
     lua_pushnumber(L, t_s);
     lua_pushnumber(L, u_in);
     l_sim_push_self(L, s);
     l_stateview_push(L, -1);
     lua_remove(L, -2);
-    if (!protected_call(L, s, 3, 1, what))
+    if (!protected_call(L, s, 3, 1, "control_logic", lg->surface))
         return F16D_E_CALLBACK;
     int isnum = 0;
     double v = lua_tonumberx(L, -1, &isnum);
     if (!isnum || lua_type(L, -1) != LUA_TNUMBER || !isfinite(v)) {
+        char what[96];
+        callback_name(what, sizeof what, "control_logic", lg->surface);
         snprintf(s->cb_err, sizeof s->cb_err, "%s must return a finite number, got %s", what,
                  lua_type(L, -1) == LUA_TNUMBER ? "a non-finite number" : luaL_typename(L, -1));
         s->cb_err_set = 1;
@@ -99,10 +111,14 @@ static void event_cb(void *user, const f16d_event_log_entry *entry)
     lua_setfield(L, -2, "fired_at");
     lua_pushstring(L, entry->change);
     lua_setfield(L, -2, "change");
+    /* the event is applied but not yet recomputed (the manager recomputes
+     * once after all of a window's events): re-read the view's values */
+    s->view_dirty = 1;
+    s->mass_ok = 0;
     l_sim_push_self(L, s);
     l_stateview_push(L, -1);
     lua_remove(L, -2);
-    protected_call(L, s, 2, 0, "on_event");
+    protected_call(L, s, 2, 0, "on_event", NULL);
 }
 
 /* ---------------------------------------------------------- methods */
@@ -275,20 +291,88 @@ static void eval_triggers(lua_State *L, int sim_idx, l_sim *s)
     }
 }
 
-static double cmd_field(lua_State *L, int t, const char *k, double v)
+/* The command keys, in the order they are applied (elevator_rad sets both
+ * halves, an explicit stab_left_rad/stab_right_rad then wins). */
+static const char *const cmd_names[L_CMD_KEYS] = {"throttle",       "elevator_rad",
+                                                  "stab_left_rad",  "stab_right_rad",
+                                                  "aileron_rad",    "rudder_rad"};
+#define L_REG_CMDKEYS "f16damage.cmdkeys"
+
+/* Interns the command keys once per Lua state, anchored in the registry. */
+void l_callbacks_init(lua_State *L, l_sim *s)
 {
-    int ty = lua_getfield(L, t, k);
-    if (ty != LUA_TNIL) {
-        if (ty != LUA_TNUMBER)
-            luaL_error(L, "on_step: command '%s' must be a number, got %s", k,
-                       luaL_typename(L, -1));
-        v = lua_tonumber(L, -1);
+    (void)s;
+    if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_CMDKEYS) != LUA_TTABLE) {
+        lua_createtable(L, L_CMD_KEYS, 0);
+        for (int i = 0; i < L_CMD_KEYS; i++) {
+            lua_pushstring(L, cmd_names[i]);
+            lua_rawseti(L, -2, i + 1);
+        }
+        lua_setfield(L, LUA_REGISTRYINDEX, L_REG_CMDKEYS);
     }
     lua_pop(L, 1);
-    return v;
 }
 
-void l_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s)
+/* Pushes the interned command keys (keys_idx of apply_commands): once per
+ * block of steps, so each step reads the table with plain rawgets. */
+int l_callbacks_push_keys(lua_State *L)
+{
+    luaL_checkstack(L, L_CMD_KEYS + 2, "on_step");
+    int base = lua_gettop(L) + 1;
+    lua_getfield(L, LUA_REGISTRYINDEX, L_REG_CMDKEYS);
+    for (int i = 0; i < L_CMD_KEYS; i++)
+        lua_rawgeti(L, base, i + 1);
+    lua_remove(L, base);
+    return base;
+}
+
+/* Reads the known keys of the command table at t (a plain table: raw
+ * reads, other keys ignored) and applies them over the current commands.
+ * keys_idx: the first of the pushed keys (l_callbacks_push_keys), or 0. */
+static void apply_commands(lua_State *L, l_sim *s, int t, int keys_idx)
+{
+    double v[L_CMD_KEYS];
+    unsigned have = 0;
+    int own = keys_idx == 0;
+    if (own)
+        keys_idx = l_callbacks_push_keys(L);
+    for (int i = 0; i < L_CMD_KEYS; i++) {
+        lua_pushvalue(L, keys_idx + i);
+        int ty = lua_rawget(L, t);
+        if (ty != LUA_TNIL) {
+            if (ty != LUA_TNUMBER)
+                luaL_error(L, "on_step: command '%s' must be a number, got %s", cmd_names[i],
+                           luaL_typename(L, -1));
+            v[i] = lua_tonumber(L, -1);
+            have |= 1u << i;
+        }
+        lua_pop(L, 1);
+    }
+    if (own)
+        lua_pop(L, L_CMD_KEYS);
+    if (!have)
+        return;
+    l_sim_refresh_controls(s, 0);
+    f16d_controls c = s->cmd;
+    if (have & 1u)
+        c.throttle = v[0];
+    if (have & 2u)
+        c.stab_left_rad = c.stab_right_rad = v[1];
+    if (have & 4u)
+        c.stab_left_rad = v[2];
+    if (have & 8u)
+        c.stab_right_rad = v[3];
+    if (have & 16u)
+        c.aileron_rad = v[4];
+    if (have & 32u)
+        c.rudder_rad = v[5];
+    l_sim_raise(L, s, f16d_sim_set_controls(s->sim, &c), "on_step");
+    s->cmd = c;
+    s->out_ok = 0;
+    s->view_dirty = 1; /* refreshed when the view is next handed out */
+}
+
+void l_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s, int keys_idx)
 {
     if (s->n_triggers)
         eval_triggers(L, sim_idx, s);
@@ -297,31 +381,13 @@ void l_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s)
     lua_rawgeti(L, LUA_REGISTRYINDEX, s->on_step_ref);
     l_stateview_push(L, sim_idx);
     lua_call(L, 1, 1);
-    if (lua_isnil(L, -1)) {
-        lua_pop(L, 1);
-        return;
-    }
-    if (!lua_istable(L, -1))
+    int ty = lua_type(L, -1);
+    if (ty == LUA_TTABLE && s->sim)
+        apply_commands(L, s, lua_gettop(L), keys_idx);
+    else if (ty != LUA_TNIL && ty != LUA_TTABLE)
         luaL_error(L, "on_step must return a table of commands or nil, got %s",
                    luaL_typename(L, -1));
-    if (!s->sim) {
-        lua_pop(L, 1);
-        return;
-    }
-    l_sim_refresh_state(s);
-    f16d_controls c = s->cmd;
-    int t = lua_gettop(L);
-    c.throttle = cmd_field(L, t, "throttle", c.throttle);
-    double e = cmd_field(L, t, "elevator_rad", (double)NAN);
-    if (!isnan(e))
-        c.stab_left_rad = c.stab_right_rad = e;
-    c.stab_left_rad = cmd_field(L, t, "stab_left_rad", c.stab_left_rad);
-    c.stab_right_rad = cmd_field(L, t, "stab_right_rad", c.stab_right_rad);
-    c.aileron_rad = cmd_field(L, t, "aileron_rad", c.aileron_rad);
-    c.rudder_rad = cmd_field(L, t, "rudder_rad", c.rudder_rad);
     lua_pop(L, 1);
-    l_sim_raise(L, s, f16d_sim_set_controls(s->sim, &c), "on_step");
-    s->cmd = c;
 }
 
 void l_callbacks_release(lua_State *L, l_sim *s)

@@ -9,6 +9,7 @@
  * memory and interrupt failures from the engine's flags, so the message is
  * right even when the script's own pcall tried to catch the error.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,12 +35,17 @@ static f16d_status fail_from_stack(f16d_lua *e, int rc)
     const char *m = lua_tostring(e->L, -1);
     char buf[512];
     const char *why = NULL;
-    if (e->interrupted)
+    char at[64];
+    if (e->interrupted && isfinite(e->t_reached)) {
+        snprintf(at, sizeof at, "interrupted at t = %.6g s", e->t_reached);
+        why = at;
+    } else if (e->interrupted) {
         why = "interrupted";
-    else if (e->budget_exceeded)
+    } else if (e->budget_exceeded) {
         why = "instruction budget exceeded";
-    else if (e->mem_exceeded || rc == LUA_ERRMEM)
+    } else if (e->mem_exceeded || rc == LUA_ERRMEM) {
         why = "memory limit exceeded";
+    }
     if (why) {
         snprintf(buf, sizeof buf, "%s (memory limit %zu bytes, instruction limit %llu)%s%s", why,
                  e->cfg.memory_limit_bytes, (unsigned long long)e->cfg.instruction_limit,

@@ -25,6 +25,7 @@ struct f16d_lua {
     uint64_t instr_count;
     int budget_exceeded;
     volatile sig_atomic_t interrupted;
+    double t_reached; /* sim time after the last step of this call (NaN: none) */
     int hook_armed_hard; /* hook at count 1: the budget error keeps firing */
 
     char *errmsg;

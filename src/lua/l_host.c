@@ -48,7 +48,7 @@ static int host_triggers(lua_State *L)
 {
     struct f16d_lua *e = (struct f16d_lua *)lua_touserdata(L, 1);
     lua_rawgeti(L, LUA_REGISTRYINDEX, e->host_ref);
-    l_callbacks_before_step(L, lua_gettop(L), e->host);
+    l_callbacks_before_step(L, lua_gettop(L), e->host, 0);
     return 0;
 }
 
@@ -62,6 +62,7 @@ f16d_status f16d_lua_host_update(f16d_lua *e, double t_prev_s, double t_curr_s, 
     s->L = L;
     s->host_time_s = t_prev_s;
     s->state_ok = 0;
+    s->view_dirty = 1;
     if (l_callbacks_active(s)) {
         lua_pushcfunction(L, l_pcall_msgh);
         lua_pushcfunction(L, host_triggers);

@@ -25,7 +25,8 @@
 #define L_REG_PARAMS "f16damage.params"     /* table name -> value (--set) */
 #define L_REG_SEED "f16damage.seed"         /* integer scenario seed */
 #define L_REG_DT "f16damage.dt_override"    /* number, > 0 to override dt */
-#define L_REG_ENGINE "f16damage.engine"     /* light userdata: the f16d_lua engine */
+#define L_REG_ENGINE "f16damage.engine"     /* light userdata: the engine's interrupt flag */
+#define L_REG_PROGRESS "f16damage.progress" /* light userdata: double, sim time reached */
 
 /* ----------------------------------------------------------- properties */
 typedef enum l_prop_group {
@@ -50,6 +51,8 @@ typedef struct l_prop_ref {
 } l_prop_ref;
 
 /* ----------------------------------------------------------- the sim */
+#define L_CMD_KEYS 6 /* throttle elevator_rad stab_left_rad stab_right_rad aileron_rad rudder_rad */
+
 typedef struct l_trigger {
     int pred_ref;      /* registry ref of the predicate */
     int action_ref;    /* registry ref of a function, or LUA_NOREF */
@@ -77,14 +80,26 @@ typedef struct l_sim {
     void *host_user;
     double host_time_s;
 
-    /* per-step caches, refreshed lazily; valid while stamp == step count */
+    /* per-step caches, refreshed lazily; valid while stamp == step count
+     * (the commands change only through the binding's setters, so their
+     * cache lives until invalidated) */
     f16d_state state;
     f16d_controls cmd, eff;
     f16d_outputs out;
     f16d_mass_properties mass;
     f16d_geometry geom;
-    uint64_t state_stamp, out_stamp, mass_stamp, damage_version;
-    int state_ok, out_ok, mass_ok;
+    uint64_t state_stamp, eff_stamp, out_stamp, mass_stamp, damage_version;
+    int state_ok, cmd_ok, eff_ok, out_ok, mass_ok;
+
+    /* The state view's value cache (l_props.c): a table of the properties
+     * callbacks have read ("hot"), refreshed once per step, that the view
+     * indexes as its __index table, so a read is a VM table hit. */
+    int view_cache_ref, view_keys_ref; /* registry refs; LUA_NOREF until the view exists */
+    int *hot_ids;
+    unsigned char *hot_flag;           /* per property: in hot_ids */
+    size_t n_hot, cap_hot;
+    uint64_t view_stamp, view_dmg_stamp;
+    int view_dirty;                    /* commands or state changed since the refresh */
 
     /* initial condition for reset() (set by trim and set_state) */
     f16d_state ic_state;
@@ -103,6 +118,10 @@ typedef struct l_sim {
 
     l_prop_ref *props;      /* every property of this aircraft */
     size_t n_props;
+
+    /* The engine's "sim time reached" slot (NULL in a stock lua): written
+     * after each step, so an interrupt can say where the run stopped. */
+    double *progress_t;
 } l_sim;
 
 /* ----------------------------------------------------------- sim core (l_sim.c) */
@@ -111,7 +130,8 @@ l_sim *l_sim_check(lua_State *L, int idx);  /* luaL_checkudata + not closed */
 l_sim *l_sim_push_host(lua_State *L, f16d_damage *damage, f16d_lua_host_state_fn fn, void *user);
 double l_sim_time(const l_sim *s);
 void l_sim_push_self(lua_State *L, l_sim *s); /* the userdata of s */
-void l_sim_refresh_state(l_sim *s);         /* fills s->state, s->cmd if stale */
+void l_sim_refresh_state(l_sim *s);         /* fills s->state if stale */
+void l_sim_refresh_controls(l_sim *s, int eff); /* s->cmd, and s->eff if eff */
 int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what);
 int l_sim_healthy_run(lua_State *L);        /* nonzero in the healthy comparison run */
 
@@ -129,14 +149,19 @@ double l_prop_get(lua_State *L, l_sim *s, const l_prop_ref *ref);
 void l_prop_set(lua_State *L, l_sim *s, const l_prop_ref *ref, double v);
 void l_props_methods(lua_State *L);
 void l_props_register(lua_State *L);
-int l_stateview_push(lua_State *L, int sim_idx); /* the reusable state argument */
+int l_stateview_push(lua_State *L, int sim_idx); /* the reusable state argument, fresh */
+void l_view_sync(lua_State *L, l_sim *s);   /* refresh the view's cached values now */
+void l_view_release(lua_State *L, l_sim *s); /* at close: drop the cache */
 void l_prop_name(const l_prop_ref *ref, const f16d_damage *d, char *buf, size_t n);
 
 /* ----------------------------------------------------------- callbacks (l_callbacks.c) */
 void l_callbacks_methods(lua_State *L);
 int l_callbacks_active(const l_sim *s);      /* per-step Lua work registered */
-void l_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s); /* triggers, on_step */
+/* triggers, then on_step; keys_idx: l_callbacks_push_keys' first key, or 0 */
+void l_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s, int keys_idx);
+int l_callbacks_push_keys(lua_State *L);     /* the on_step command keys; first index */
 void l_callbacks_release(lua_State *L, l_sim *s);
+void l_callbacks_init(lua_State *L, l_sim *s); /* at creation: the command keys */
 int l_pcall_msgh(lua_State *L);              /* message handler with traceback */
 
 /* ----------------------------------------------------------- run (l_run.c) */

@@ -7,7 +7,8 @@
  * per-step cache (state, commands, outputs, mass, geometry). Methods:
  * sim:get, sim:set, sim:property (a resolved handle for hot loops),
  * sim:properties (the listing with units). Also the state view passed to
- * callbacks: state.alpha_rad, state["aero/alpha-rad"], state.t.
+ * callbacks: state.alpha_rad, state["aero/alpha-rad"], state.t (one view
+ * per sim, with the sim's own metatable of closures).
  */
 #include <math.h>
 #include <stddef.h>
@@ -219,13 +220,13 @@ double l_prop_get(lua_State *L, l_sim *s, const l_prop_ref *ref)
         return load(&s->state, d->offset);
     case LP_CMD:
         need_plant(L, s, ref);
-        l_sim_refresh_state(s);
+        l_sim_refresh_controls(s, 0);
         if (d->offset == ELEV_OFFSET)
             return 0.5 * (s->cmd.stab_left_rad + s->cmd.stab_right_rad);
         return load(&s->cmd, d->offset);
     case LP_EFF:
         need_plant(L, s, ref);
-        l_sim_refresh_state(s);
+        l_sim_refresh_controls(s, 1);
         return load(&s->eff, d->offset);
     case LP_OUT: {
         need_plant(L, s, ref);
@@ -306,10 +307,12 @@ void l_prop_set(lua_State *L, l_sim *s, const l_prop_ref *ref, double v)
             return;
         l_sim_raise(L, s, f16d_damage_apply(s->damage, &ev, ev.trigger_time_s), "set");
         s->mass_ok = s->out_ok = 0;
+        l_view_sync(L, s);
         return;
     }
     need_plant(L, s, ref);
     l_sim_refresh_state(s);
+    l_sim_refresh_controls(s, 0);
     if (d->group == LP_STATE) {
         f16d_state x = s->state;
         store(&x, d->offset, v);
@@ -328,6 +331,7 @@ void l_prop_set(lua_State *L, l_sim *s, const l_prop_ref *ref, double v)
     }
     s->out_ok = 0;
     l_sim_raise(L, s, st, "set");
+    l_view_sync(L, s);
 }
 
 /* ---------------------------------------------------------- methods */
@@ -425,57 +429,185 @@ static int h_tostring(lua_State *L)
 }
 
 /* ---------------------------------------------------------- state view */
-/* The view's metatable is protected (__metatable), so its metamethods only
- * ever see a view: skip the registry look-ups of luaL_checkudata here, the
- * hot path of callbacks reading the state. */
-static l_sim *view_sim(lua_State *L)
+/* Each sim has one view, made on first use and kept as its uservalue 2: an
+ * empty userdata whose protected metatable has
+ *   __index    = the sim's value cache C (a table, so the VM itself looks a
+ *                read up: no C call for a property read before),
+ *   __newindex = a closure over the sim's path -> id table and the sim
+ *                userdata (which it keeps alive).
+ * C's own __index (a miss: a property not read yet) resolves the path,
+ * computes the value, stores it in C and adds the path to the hot list.
+ * The hot values are refreshed whenever the view is handed to a callback
+ * after a step, an event or a change made from outside the callback
+ * (l_stateview_push), and at once after a change made from Lua (set,
+ * set_state, set_controls, trim, reset, view writes), so a read always
+ * sees the current value. C lives in the registry (view_cache_ref) and
+ * refers to the sim by a light pointer; release() empties it. */
+static l_sim *closure_sim(lua_State *L)
 {
-    if (lua_type(L, 1) != LUA_TUSERDATA || lua_getiuservalue(L, 1, 1) != LUA_TUSERDATA)
-        luaL_error(L, "state view expected");
-    l_sim *s = (l_sim *)lua_touserdata(L, -1);
-    if (s->closed || !s->damage)
+    l_sim *s = (l_sim *)lua_touserdata(L, lua_upvalueindex(2));
+    if (!s || s->closed || !s->damage)
         luaL_error(L, "sim is closed");
     s->L = L;
-    lua_replace(L, 1); /* the view's slot now holds the sim */
     return s;
 }
 
-static int v_index(lua_State *L)
+static int closure_id(lua_State *L)
 {
-    l_sim *s = view_sim(L);
-    int id = resolve(L, 1, 2);
-    lua_pushnumber(L, l_prop_get(L, s, &s->props[id]));
+    lua_pushvalue(L, 2);
+    if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNUMBER)
+        luaL_error(L, "unknown property '%s' (sim:properties() lists them)",
+                   lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : luaL_typename(L, 2));
+    int id = (int)lua_tointeger(L, -1);
+    lua_pop(L, 1);
+    return id;
+}
+
+static uint64_t view_step(const l_sim *s)
+{
+    return s->sim ? f16d_sim_step_count(s->sim) : 0;
+}
+
+void l_view_sync(lua_State *L, l_sim *s)
+{
+    if (s->view_cache_ref == LUA_NOREF || s->closed)
+        return;
+    s->view_stamp = view_step(s);
+    s->view_dmg_stamp = f16d_damage_recompute_count(s->damage);
+    s->view_dirty = 0;
+    if (s->n_hot == 0)
+        return;
+    luaL_checkstack(L, 6, "state view");
+    lua_rawgeti(L, LUA_REGISTRYINDEX, s->view_cache_ref);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, s->view_keys_ref);
+    for (size_t i = 0; i < s->n_hot; i++) {
+        lua_rawgeti(L, -1, (lua_Integer)i + 1);
+        lua_pushnumber(L, l_prop_get(L, s, &s->props[s->hot_ids[i]]));
+        lua_rawset(L, -4);
+    }
+    lua_pop(L, 2);
+}
+
+void l_view_release(lua_State *L, l_sim *s)
+{
+    if (s->view_cache_ref != LUA_NOREF && s->n_hot) {
+        /* empty the cache: a view kept past close then misses and raises */
+        lua_rawgeti(L, LUA_REGISTRYINDEX, s->view_cache_ref);
+        lua_rawgeti(L, LUA_REGISTRYINDEX, s->view_keys_ref);
+        for (size_t i = 0; i < s->n_hot; i++) {
+            lua_rawgeti(L, -1, (lua_Integer)i + 1);
+            lua_pushnil(L);
+            lua_rawset(L, -4);
+        }
+        lua_pop(L, 2);
+    }
+    luaL_unref(L, LUA_REGISTRYINDEX, s->view_cache_ref);
+    luaL_unref(L, LUA_REGISTRYINDEX, s->view_keys_ref);
+    s->view_cache_ref = s->view_keys_ref = LUA_NOREF;
+    free(s->hot_ids);
+    free(s->hot_flag);
+    s->hot_ids = NULL;
+    s->hot_flag = NULL;
+    s->n_hot = s->cap_hot = 0;
+}
+
+/* C.__index(C, key): a property read for the first time. */
+static int c_miss(lua_State *L)
+{
+    l_sim *s = closure_sim(L);
+    int id = closure_id(L);
+    double v = l_prop_get(L, s, &s->props[id]);
+    if (!s->hot_flag[id]) {
+        if (s->n_hot == s->cap_hot) {
+            size_t cap = s->cap_hot ? 2 * s->cap_hot : 16;
+            int *p = (int *)realloc(s->hot_ids, cap * sizeof *p);
+            if (!p)
+                return luaL_error(L, "state view: not enough memory");
+            s->hot_ids = p;
+            s->cap_hot = cap;
+        }
+        lua_rawgeti(L, LUA_REGISTRYINDEX, s->view_keys_ref);
+        lua_pushvalue(L, 2);
+        lua_rawseti(L, -2, (lua_Integer)s->n_hot + 1);
+        lua_pop(L, 1);
+        s->hot_ids[s->n_hot++] = id;
+        s->hot_flag[id] = 1;
+    }
+    lua_pushvalue(L, 2);
+    lua_pushnumber(L, v);
+    lua_rawset(L, 1);
+    lua_pushnumber(L, v);
     return 1;
 }
 
 static int v_newindex(lua_State *L)
 {
-    l_sim *s = view_sim(L);
+    l_sim *s = closure_sim(L);
     lua_Number v = luaL_checknumber(L, 3);
-    int id = resolve(L, 1, 2);
+    int id = closure_id(L);
     l_prop_set(L, s, &s->props[id], v);
     return 0;
+}
+
+static int v_tostring(lua_State *L)
+{
+    l_sim *s = closure_sim(L);
+    lua_pushfstring(L, "f16damage.state t=%f", l_sim_time(s));
+    return 1;
+}
+
+static void make_view(lua_State *L, int sim_idx, l_sim *s)
+{
+    s->hot_flag = (unsigned char *)calloc(s->n_props ? s->n_props : 1, 1);
+    if (!s->hot_flag)
+        luaL_error(L, "state view: not enough memory");
+    lua_newtable(L); /* the hot keys, in hot_ids order */
+    s->view_keys_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    lua_newtable(L); /* C */
+    lua_createtable(L, 0, 1);
+    lua_getiuservalue(L, sim_idx, 1); /* path -> id */
+    lua_pushlightuserdata(L, s);
+    lua_pushcclosure(L, c_miss, 2);
+    lua_setfield(L, -2, "__index");
+    lua_setmetatable(L, -2);
+    lua_pushvalue(L, -1);
+    s->view_cache_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    /* C on top; the view */
+    lua_newuserdatauv(L, 1, 0);
+    lua_createtable(L, 0, 5);
+    lua_pushvalue(L, -3);
+    lua_setfield(L, -2, "__index");
+    lua_getiuservalue(L, sim_idx, 1);
+    lua_pushvalue(L, sim_idx);
+    lua_pushcclosure(L, v_newindex, 2);
+    lua_setfield(L, -2, "__newindex");
+    lua_getiuservalue(L, sim_idx, 1);
+    lua_pushvalue(L, sim_idx);
+    lua_pushcclosure(L, v_tostring, 2);
+    lua_setfield(L, -2, "__tostring");
+    lua_pushboolean(L, 0);
+    lua_setfield(L, -2, "__metatable");
+    lua_pushliteral(L, L_STATEVIEW_MT);
+    lua_setfield(L, -2, "__name");
+    lua_setmetatable(L, -2);
+    lua_remove(L, -2); /* C */
+    lua_pushvalue(L, -1);
+    lua_setiuservalue(L, sim_idx, 2);
+    l_view_sync(L, s);
 }
 
 int l_stateview_push(lua_State *L, int sim_idx)
 {
     sim_idx = lua_absindex(L, sim_idx);
-    if (lua_getiuservalue(L, sim_idx, 2) == LUA_TUSERDATA)
+    l_sim *s = (l_sim *)lua_touserdata(L, sim_idx);
+    if (lua_getiuservalue(L, sim_idx, 2) != LUA_TUSERDATA) {
+        lua_pop(L, 1);
+        make_view(L, sim_idx, s);
         return 1;
-    lua_pop(L, 1);
-    lua_newuserdatauv(L, 1, 1);
-    lua_pushvalue(L, sim_idx);
-    lua_setiuservalue(L, -2, 1);
-    luaL_setmetatable(L, L_STATEVIEW_MT);
-    lua_pushvalue(L, -1);
-    lua_setiuservalue(L, sim_idx, 2);
-    return 1;
-}
-
-static int v_tostring(lua_State *L)
-{
-    l_sim *s = view_sim(L);
-    lua_pushfstring(L, "f16damage.state t=%f", l_sim_time(s));
+    }
+    if (s->view_dirty || s->view_stamp != view_step(s) ||
+        s->view_dmg_stamp != f16d_damage_recompute_count(s->damage))
+        l_view_sync(L, s);
     return 1;
 }
 
@@ -499,16 +631,6 @@ void l_props_register(lua_State *L)
     lua_pushcfunction(L, h_get);
     lua_setfield(L, -2, "__call");
     lua_pushcfunction(L, h_tostring);
-    lua_setfield(L, -2, "__tostring");
-    lua_pop(L, 1);
-    luaL_newmetatable(L, L_STATEVIEW_MT);
-    lua_pushboolean(L, 0);
-    lua_setfield(L, -2, "__metatable");
-    lua_pushcfunction(L, v_index);
-    lua_setfield(L, -2, "__index");
-    lua_pushcfunction(L, v_newindex);
-    lua_setfield(L, -2, "__newindex");
-    lua_pushcfunction(L, v_tostring);
     lua_setfield(L, -2, "__tostring");
     lua_pop(L, 1);
 }

@@ -5,16 +5,19 @@
  * properties={...}, summary=path} which samples resolved properties every
  * n steps into a CSV file (header of property paths) or a Lua table, and
  * writes a JSON summary (events fired, min/max of logged quantities, final
- * state, seed, versions). Files are written to "<path>.tmp" and renamed
- * when the run completes; a failed run leaves "<path>.incomplete" and no
- * complete-looking file (a to-be-closed writer does this on any error).
+ * state, seed, versions). Files are written atomically (io/atomic_file.h:
+ * a temporary beside the final name, fsync, rename) when the run completes;
+ * a failed run leaves "<path>.incomplete" and no complete-looking file (a
+ * to-be-closed writer does this on any error, a full disk included).
  */
 #include <cjson/cJSON.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/atomic_file.h"
 #include "l_internal.h"
 
 #define BLOCK_STEPS 4096u /* C steps between interrupt checks when no Lua runs */
@@ -34,54 +37,82 @@ void l_sim_advance(lua_State *L, int sim_idx, l_sim *s, uint64_t n_steps)
         while (n_steps > 0) {
             uint64_t k = n_steps < BLOCK_STEPS ? n_steps : BLOCK_STEPS;
             check_step(L, s, f16d_sim_step(s->sim, k));
+            if (s->progress_t)
+                *s->progress_t = f16d_sim_time(s->sim);
             n_steps -= k;
             if (n_steps && l_interrupted(L))
-                luaL_error(L, "interrupted");
+                luaL_error(L, "interrupted at t = %f s", f16d_sim_time(s->sim));
         }
-        return;
+    } else {
+        int keys = s->on_step_ref != LUA_NOREF ? l_callbacks_push_keys(L) : 0;
+        for (uint64_t i = 0; i < n_steps; i++) {
+            l_callbacks_before_step(L, sim_idx, s, keys);
+            check_step(L, s, f16d_sim_step(s->sim, 1));
+            if (s->progress_t)
+                *s->progress_t = f16d_sim_time(s->sim);
+        }
+        if (keys)
+            lua_pop(L, L_CMD_KEYS);
     }
-    for (uint64_t i = 0; i < n_steps; i++) {
-        l_callbacks_before_step(L, sim_idx, s);
-        check_step(L, s, f16d_sim_step(s->sim, 1));
-    }
+    if (s->n_hot)
+        l_view_sync(L, s); /* a view kept by the script reads the new state */
 }
 
 /* ---------------------------------------------------------- the writer */
+/* The CSV goes through an atomic file (a temporary beside the final name,
+ * fsync'ed and renamed by commit). Every write is checked; the first failure
+ * (ENOSPC, EFBIG, EIO...) raises with the path and strerror. Until the run
+ * commits, the to-be-closed writer turns any error into "<path>.incomplete"
+ * files and removes the final names, so nothing complete-looking is left. */
+#define W_BUFFER_BYTES (1u << 16)
+
 typedef struct writer {
-    FILE *csv;
+    f16d_atomic_file csv;  /* csv.fp == NULL when not open */
+    char *buffer;          /* the stream's buffer, freed after it is closed */
+    int csv_committed;     /* the CSV is already under its final name */
     char csv_path[1024], json_path[1024];
     int committed;
 } writer;
 
-static void tmp_name(char *buf, size_t n, const char *path, const char *suffix)
+static void w_free_buffer(writer *w)
 {
-    snprintf(buf, n, "%s%s", path, suffix);
+    free(w->buffer);
+    w->buffer = NULL;
 }
 
 static void mark_incomplete(writer *w, const char *why)
 {
-    char tmp[1100], inc[1100];
-    if (w->csv) {
-        fclose(w->csv);
-        w->csv = NULL;
-        tmp_name(tmp, sizeof tmp, w->csv_path, ".tmp");
-        tmp_name(inc, sizeof inc, w->csv_path, ".incomplete");
-        rename(tmp, inc);
-        remove(w->csv_path);
+    char inc[1100];
+    if (w->csv_path[0]) {
+        snprintf(inc, sizeof inc, "%s.incomplete", w->csv_path);
+        if (w->csv.fp) {
+            /* Keep what was written for inspection, under a name that says so. */
+            fclose(w->csv.fp);
+            w->csv.fp = NULL;
+            if (rename(w->csv.temp_path, inc) != 0)
+                remove(w->csv.temp_path);
+            f16d_atomic_abort(&w->csv); /* frees the names; the temp is gone */
+        } else if (w->csv_committed && rename(w->csv_path, inc) == 0) {
+            w->csv_committed = 0; /* the summary failed: the pair is incomplete */
+        }
+        remove(w->csv_path); /* an old complete file must not survive */
+        w_free_buffer(w);
+        w->csv_path[0] = 0;
     }
     if (w->json_path[0]) {
-        tmp_name(inc, sizeof inc, w->json_path, ".incomplete");
-        FILE *f = fopen(inc, "w");
-        if (f) {
-            cJSON *o = cJSON_CreateObject();
+        snprintf(inc, sizeof inc, "%s.incomplete", w->json_path);
+        cJSON *o = cJSON_CreateObject();
+        char *txt = NULL;
+        if (o) {
             cJSON_AddBoolToObject(o, "complete", 0);
             cJSON_AddStringToObject(o, "error", why ? why : "run stopped");
-            char *txt = cJSON_Print(o);
-            if (txt)
-                fputs(txt, f);
-            free(txt);
+            txt = cJSON_Print(o);
             cJSON_Delete(o);
-            fclose(f);
+        }
+        if (txt) {
+            char err[64];
+            (void)f16d_atomic_write(inc, txt, strlen(txt), err, sizeof err); /* best effort */
+            free(txt);
         }
         remove(w->json_path);
         w->json_path[0] = 0;
@@ -95,29 +126,32 @@ static int w_close(lua_State *L)
         w->committed = 1;
         mark_incomplete(w, lua_tostring(L, 2));
     }
+    f16d_atomic_abort(&w->csv); /* no-op unless still open */
+    w_free_buffer(w);
     return 0;
 }
 
-/* ---------------------------------------------------------- summary */
-static int write_json_atomic(const char *path, cJSON *o)
+/* Raises "run: cannot write the log: <path>: write failed: <strerror>"
+ * (errno of the failed call), the form of atomic_file's messages. */
+static void w_fail(lua_State *L, writer *w, int errnum)
 {
-    char tmp[1100];
+    luaL_error(L, "run: cannot write the log: %s: write failed: %s", w->csv_path,
+               strerror(errnum ? errnum : EIO));
+}
+
+/* ---------------------------------------------------------- summary */
+static f16d_status write_json_atomic(const char *path, cJSON *o, char *err, size_t err_len)
+{
     char *txt = cJSON_Print(o);
-    int ok = 0;
-    if (!txt)
-        return 0;
-    tmp_name(tmp, sizeof tmp, path, ".tmp");
-    FILE *f = fopen(tmp, "w");
-    if (f) {
-        ok = fputs(txt, f) >= 0 && fputc('\n', f) != EOF;
-        ok = (fclose(f) == 0) && ok;
-        if (ok)
-            ok = rename(tmp, path) == 0;
-        else
-            remove(tmp);
+    if (!txt) {
+        snprintf(err, err_len, "%s: out of memory", path);
+        return F16D_E_NOMEM;
     }
+    size_t n = strlen(txt);
+    txt[n] = '\n'; /* replaces the terminator: the buffer is written by length */
+    f16d_status st = f16d_atomic_write(path, txt, n + 1, err, err_len);
     free(txt);
-    return ok;
+    return st;
 }
 
 /* Builds the summary as a Lua table (returned by run) and as JSON. */
@@ -210,14 +244,15 @@ static const char *const default_props[] = {
 static void sample(lua_State *L, l_sim *s, writer *w, int log_idx, const int *ids, size_t n,
                    double *mn, double *mx, lua_Integer row)
 {
+    FILE *fp = w->csv.fp;
     for (size_t i = 0; i < n; i++) {
         double v = l_prop_get(L, s, &s->props[ids[i]]);
         if (v < mn[i] || isnan(mn[i]))
             mn[i] = v;
         if (v > mx[i] || isnan(mx[i]))
             mx[i] = v;
-        if (w->csv)
-            fprintf(w->csv, i ? ",%.17g" : "%.17g", v);
+        if (fp && fprintf(fp, i ? ",%.17g" : "%.17g", v) < 0)
+            w_fail(L, w, errno);
         if (log_idx) {
             lua_rawgeti(L, -1, (lua_Integer)i + 1); /* the column array */
             lua_pushnumber(L, v);
@@ -225,8 +260,8 @@ static void sample(lua_State *L, l_sim *s, writer *w, int log_idx, const int *id
             lua_pop(L, 1);
         }
     }
-    if (w->csv && fputc('\n', w->csv) == EOF)
-        luaL_error(L, "run: cannot write the log '%s'", w->csv_path);
+    if (fp && (fputc('\n', fp) == EOF || ferror(fp)))
+        w_fail(L, w, errno);
 }
 
 static int m_run(lua_State *L)
@@ -326,11 +361,12 @@ static int m_run(lua_State *L)
     if (w->csv_path[0] || w->json_path[0])
         w->committed = 0; /* from here an error marks the outputs incomplete */
     if (w->csv_path[0]) {
-        char tmp[1100];
-        tmp_name(tmp, sizeof tmp, w->csv_path, ".tmp");
-        w->csv = fopen(tmp, "w");
-        if (!w->csv)
-            return luaL_error(L, "run: cannot open the log '%s'", w->csv_path);
+        char err[1200];
+        if (f16d_atomic_open(&w->csv, w->csv_path, err, sizeof err) != F16D_OK)
+            return luaL_error(L, "run: cannot write the log: %s", err);
+        w->buffer = (char *)malloc(W_BUFFER_BYTES);
+        if (w->buffer)
+            setvbuf(w->csv.fp, w->buffer, _IOFBF, W_BUFFER_BYTES);
     }
     /* header */
     if (log_idx) {
@@ -340,8 +376,8 @@ static int m_run(lua_State *L)
     for (size_t i = 0; i < n_ids; i++) {
         char name[128];
         l_prop_name(&s->props[ids[i]], s->damage, name, sizeof name);
-        if (w->csv)
-            fprintf(w->csv, i ? ",%s" : "%s", name);
+        if (w->csv.fp && fprintf(w->csv.fp, i ? ",%s" : "%s", name) < 0)
+            w_fail(L, w, errno);
         if (log_idx) {
             lua_newtable(L);
             lua_pushvalue(L, -1);
@@ -349,8 +385,8 @@ static int m_run(lua_State *L)
             lua_rawseti(L, 7, (lua_Integer)i + 1);
         }
     }
-    if (w->csv)
-        fputc('\n', w->csv);
+    if (w->csv.fp && fputc('\n', w->csv.fp) == EOF)
+        w_fail(L, w, errno);
 
     uint64_t n_steps = 0;
     if (until_s > t0)
@@ -368,20 +404,18 @@ static int m_run(lua_State *L)
         lua_setfield(L, log_idx, "n");
     }
     cJSON *js = summary(L, s, ids, n_ids, mn, mx, t0, n_steps);
-    int ok = 1;
-    if (w->csv) {
-        char tmp[1100];
-        ok = fclose(w->csv) == 0;
-        w->csv = NULL;
-        tmp_name(tmp, sizeof tmp, w->csv_path, ".tmp");
-        ok = ok && rename(tmp, w->csv_path) == 0;
+    char err[1200];
+    f16d_status st = F16D_OK;
+    if (w->csv.fp) {
+        st = f16d_atomic_commit(&w->csv, err, sizeof err); /* flush, fsync, rename */
+        w_free_buffer(w);
+        w->csv_committed = st == F16D_OK;
     }
-    if (ok && w->json_path[0])
-        ok = write_json_atomic(w->json_path, js);
+    if (st == F16D_OK && w->json_path[0])
+        st = write_json_atomic(w->json_path, js, err, sizeof err);
     cJSON_Delete(js);
-    if (!ok)
-        return luaL_error(L, "run: cannot write outputs ('%s', '%s')", w->csv_path,
-                          w->json_path);
+    if (st != F16D_OK)
+        return luaL_error(L, "run: cannot write the outputs: %s", err);
     w->committed = 1;
     return 1;
 }

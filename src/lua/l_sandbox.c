@@ -12,6 +12,7 @@
  * coroutine, table, string (no dump), math (seeded), utf8, and reduced os
  * (clock, time, date, difftime) and io (write to stdout).
  */
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -84,6 +85,7 @@ void l_budget_reset(struct f16d_lua *e)
     e->budget_exceeded = 0;
     e->mem_exceeded = 0;
     e->interrupted = 0;
+    e->t_reached = (double)NAN;
     e->hook_armed_hard = 0;
     if (e->cfg.instruction_limit)
         lua_sethook(e->L, hook, LUA_MASKCOUNT, L_HOOK_STEP);
@@ -255,6 +257,8 @@ static int open_f16damage(lua_State *L)
     lua_setfield(L, LUA_REGISTRYINDEX, L_REG_SEED);
     lua_pushlightuserdata(L, (void *)(uintptr_t)&e->interrupted);
     lua_setfield(L, LUA_REGISTRYINDEX, L_REG_ENGINE);
+    lua_pushlightuserdata(L, &e->t_reached);
+    lua_setfield(L, LUA_REGISTRYINDEX, L_REG_PROGRESS);
     lua_getglobal(L, "math");
     lua_getfield(L, -1, "randomseed");
     lua_pushinteger(L, (lua_Integer)e->cfg.seed);

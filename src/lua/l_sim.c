@@ -98,12 +98,9 @@ void l_sim_refresh_state(l_sim *s)
         if (s->state_ok && s->state_stamp == n)
             return;
         f16d_sim_get_state(s->sim, &s->state);
-        f16d_sim_get_controls(s->sim, &s->cmd);
-        if (f16d_sim_get_effective_controls(s->sim, &s->eff) != F16D_OK)
-            s->eff = s->cmd;
         s->state_stamp = n;
         s->state_ok = 1;
-    } else if (s->host_fn) {
+    } else if (s->host_fn && !s->state_ok) { /* once per host update */
         f16d_state st;
         if (s->host_fn(s->host_user, s->host_time_s, &st) == F16D_OK)
             s->state = st;
@@ -111,10 +108,32 @@ void l_sim_refresh_state(l_sim *s)
     }
 }
 
-/* Any change made from Lua (set_state, trim, reset, set) invalidates caches. */
-static void invalidate(l_sim *s)
+void l_sim_refresh_controls(l_sim *s, int eff)
 {
-    s->state_ok = s->out_ok = s->mass_ok = 0;
+    if (!s->sim)
+        return;
+    if (!s->cmd_ok) {
+        f16d_sim_get_controls(s->sim, &s->cmd);
+        s->cmd_ok = 1;
+    }
+    if (eff) {
+        uint64_t n = f16d_sim_step_count(s->sim);
+        if (s->eff_ok && s->eff_stamp == n)
+            return;
+        if (f16d_sim_get_effective_controls(s->sim, &s->eff) != F16D_OK)
+            s->eff = s->cmd;
+        s->eff_stamp = n;
+        s->eff_ok = 1;
+    }
+}
+
+/* Any change made from Lua (set_state, trim, reset, set) invalidates the
+ * caches, and the state view's values are refreshed at once (a callback
+ * that changes something reads the new values right after). */
+static void invalidate(lua_State *L, l_sim *s)
+{
+    s->state_ok = s->cmd_ok = s->eff_ok = s->out_ok = s->mass_ok = 0;
+    l_view_sync(L, s);
 }
 
 /* ---------------------------------------------------------- option parsing */
@@ -156,13 +175,18 @@ static void push_new_userdata(lua_State *L)
     l_sim *s = (l_sim *)lua_newuserdatauv(L, sizeof(l_sim), 2);
     memset(s, 0, sizeof *s);
     s->on_step_ref = s->on_event_ref = LUA_NOREF;
+    s->view_cache_ref = s->view_keys_ref = LUA_NOREF;
     s->closed = 1; /* until a resource is attached */
     luaL_setmetatable(L, L_SIM_MT);
     s->L = L;
+    if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_PROGRESS) == LUA_TLIGHTUSERDATA)
+        s->progress_t = (double *)lua_touserdata(L, -1);
+    lua_pop(L, 1);
     sims_table(L);
     lua_pushvalue(L, -2);
     lua_rawsetp(L, -2, s);
     lua_pop(L, 1);
+    l_callbacks_init(L, s);
 }
 
 /* f16damage.sim{aircraft=nil|path, dt=, integrator=, controls=, physics=,
@@ -242,10 +266,16 @@ static void release(lua_State *L, l_sim *s)
     if (s->sim) {
         f16d_sim_free(s->sim); /* frees its damage; no callback can run after */
     } else if (s->damage) {
+        /* A host's handle outlives this object: detach everything that
+         * points into it (the event callback, the control logic's l_logic
+         * records freed below), so the host never calls a dangling user. */
         f16d_damage_set_callback(s->damage, NULL, NULL);
+        if (s->n_logics)
+            f16d_damage_clear_control_logic(s->damage);
     }
     s->sim = NULL;
     s->damage = NULL;
+    l_view_release(L, s);
     l_callbacks_release(L, s);
     free(s->props);
     s->props = NULL;
@@ -386,10 +416,10 @@ static int m_index(lua_State *L)
     } else if (!s->sim) {
         return luaL_error(L, "sim field '%s': not available on a host damage handle", k);
     } else if (strcmp(k, "controls") == 0) {
-        l_sim_refresh_state(s);
+        l_sim_refresh_controls(s, 0);
         push_controls(L, &s->cmd);
     } else if (strcmp(k, "effective_controls") == 0) {
-        l_sim_refresh_state(s);
+        l_sim_refresh_controls(s, 1);
         push_controls(L, &s->eff);
     } else if (strcmp(k, "steps") == 0) {
         lua_pushinteger(L, (lua_Integer)f16d_sim_step_count(s->sim));
@@ -424,7 +454,7 @@ static int m_trim(lua_State *L)
     rq.split_stab = lua_toboolean(L, -1);
     lua_pop(L, 2);
     f16d_status st = f16d_sim_trim(s->sim, &rq, &res);
-    invalidate(s);
+    invalidate(L, s);
     l_sim_raise(L, s, st, "trim");
     if (res.status != F16D_OK)
         return luaL_error(L, "trim: %s%s%s (residual %g)", f16d_strerror(res.status),
@@ -450,7 +480,7 @@ static int m_set_state(lua_State *L)
     f16d_sim_get_state(s->sim, &st);
     read_state(L, 2, &st);
     l_sim_raise(L, s, f16d_sim_set_state(s->sim, &st), "set_state");
-    invalidate(s);
+    invalidate(L, s);
     s->ic_state = st;
     f16d_sim_get_controls(s->sim, &s->ic_cmd);
     s->has_ic = 1;
@@ -464,7 +494,7 @@ static int m_set_controls(lua_State *L)
     f16d_sim_get_controls(s->sim, &c);
     read_controls(L, 2, &c);
     l_sim_raise(L, s, f16d_sim_set_controls(s->sim, &c), "set_controls");
-    invalidate(s);
+    invalidate(L, s);
     return 0;
 }
 
@@ -484,7 +514,7 @@ static int m_reset(lua_State *L)
         s->triggers[i].was_true = 0;
         s->triggers[i].fired_count = 0;
     }
-    invalidate(s);
+    invalidate(L, s);
     return 0;
 }
 

@@ -78,4 +78,52 @@ local boom = H.trimmed()
 boom:control_logic("rudder", function() error("logic boom") end)
 H.raises(boom.step, "logic boom", boom, 1)
 H.raises(boom.control_logic, "function expected", boom, "rudder", 3)
+
+-- the state view: cached values are always current
+local v1 = H.trimmed()
+local seen = {}
+v1:on_step(function(s)
+  local before = s["fcs/aileron-cmd-rad"]
+  s["fcs/aileron-cmd-rad"] = before + 0.001 -- a write, then a read of the same key
+  seen[#seen + 1] = { s.t, s["fcs/aileron-cmd-rad"] - before, s.altitude_m, v1.state.altitude_m }
+end)
+v1:step(3)
+H.near(seen[1][2], 0.001, 1e-12, "read after write sees the write")
+H.near(seen[3][2], 0.001, 1e-12, "... every step")
+H.near(seen[2][1], 0.01, 1e-12, "time refreshed per step")
+H.eq(seen[3][3], seen[3][4], "view and sim.state agree")
+-- elevator_rad sets both halves; an explicit half wins; other keys are ignored
+v1:on_step(function() return { elevator_rad = -0.03, stab_right_rad = -0.01, flaps = 1 } end)
+v1:step(1)
+H.eq(v1.controls.stab_left_rad, -0.03, "elevator_rad -> left half")
+H.eq(v1.controls.stab_right_rad, -0.01, "explicit right half wins")
+v1:on_step(function() return { throttle = 0 / 0 } end)
+H.raises(v1.step, "control 'throttle' is not finite", v1, 1)
+-- a view kept past the callback reads the state after sim:step
+local kept
+v1:on_step(function(s) kept = s end)
+v1:step(1)
+v1:on_step(nil)
+local h0 = kept.altitude_m
+v1:step(100)
+H.eq(kept.altitude_m, v1.state.altitude_m, "kept view is current after step")
+H.ok(kept.altitude_m ~= h0, "and it moved")
+v1:set_state { altitude_m = 2500 }
+H.eq(kept.altitude_m, 2500, "kept view sees set_state")
+v1:set("damage/section/left_tip/loss", 1)
+H.eq(kept["damage/section/left_tip/loss"], 1, "kept view sees a damage change")
+H.raises(function() return kept.nope end, "unknown property 'nope'")
+v1:close()
+H.raises(function() return kept.altitude_m end, "sim is closed")
+H.raises(function() kept.altitude_m = 1 end, "sim is closed")
+-- on_event sees the damage state after the event
+local v2 = H.trimmed()
+local loss_before, loss_in_event
+v2:on_step(function(s) loss_before = s["damage/section/left_tip/loss"] end)
+v2:on_event(function(ev, s) loss_in_event = s["damage/section/left_tip/loss"] end)
+v2:schedule(0.05, f16.section_loss { section = "left_tip" })
+v2:step(10)
+H.eq(loss_in_event, 1, "on_event reads the new loss")
+H.eq(loss_before, 1, "on_step after the event too")
+print("test_callbacks view ok")
 print("test_callbacks ok")

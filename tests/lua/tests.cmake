@@ -57,3 +57,33 @@ if(TARGET example_host_loop_lua)
   add_test(NAME lua_example_host_loop COMMAND example_host_loop_lua)
   set_tests_properties(lua_example_host_loop PROPERTIES PASS_REGULAR_EXPRESSION "engine thrust_factor 1 -> 0.5")
 endif()
+
+# Outputs on a full disk: under a file-size limit (SIGXFSZ ignored, so a
+# write past it fails with EFBIG like ENOSPC), a logged run stops with the
+# path and strerror and leaves only *.incomplete files; no temporary
+# (.NAME.tmp.XXXXXX) may be left in its own directory.
+set(F16D_DISK_FULL_DIR ${F16D_LUA_TEST_WORKDIR}/disk_full)
+file(MAKE_DIRECTORY ${F16D_DISK_FULL_DIR})
+add_test(NAME lua_io_disk_full
+         COMMAND sh -c "trap '' XFSZ; ulimit -f 400 && \"$1\" --no-sandbox \"$2\" && \
+                        if ls -a | grep -q '[.]tmp[.]'; then echo 'temporary left'; exit 1; fi"
+                 sh $<TARGET_FILE:run_lua_test> ${CMAKE_CURRENT_LIST_DIR}/io_disk_full.lua
+         WORKING_DIRECTORY ${F16D_DISK_FULL_DIR})
+set_tests_properties(lua_io_disk_full PROPERTIES TIMEOUT 120)
+
+# C-level engine checks: the interrupt message carries the sim time, and a
+# host damage handle that outlives the engine keeps no Lua logic.
+add_executable(test_lua_engine_c ${CMAKE_CURRENT_LIST_DIR}/test_engine_c.c)
+target_link_libraries(test_lua_engine_c PRIVATE f16damage_static m)
+f16d_warnings(test_lua_engine_c)
+add_test(NAME lua_engine_c COMMAND test_lua_engine_c WORKING_DIRECTORY ${F16D_LUA_TEST_WORKDIR})
+
+# Every ```lua block of docs/lua-api.md runs in the sandboxed engine (each
+# in a fresh engine, in its own directory), so the examples cannot rot.
+set(F16D_DOC_EXAMPLES_DIR ${F16D_LUA_TEST_WORKDIR}/doc_examples)
+file(MAKE_DIRECTORY ${F16D_DOC_EXAMPLES_DIR})
+add_test(NAME lua_doc_examples
+         COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/doc_examples.sh $<TARGET_FILE:run_lua_test>
+                 ${PROJECT_SOURCE_DIR}/docs/lua-api.md
+         WORKING_DIRECTORY ${F16D_DOC_EXAMPLES_DIR})
+set_tests_properties(lua_doc_examples PROPERTIES TIMEOUT 600)
