@@ -18,36 +18,49 @@ const char *f16d_state_key(int i)
     return (i >= 0 && i < F16D_STATE_COUNT) ? KEYS[i] : "?";
 }
 
-/* members of f16d_state in internal order, with their SI->internal factor */
-static double *member(f16d_state *s, int i)
-{
-    double *m[F16D_STATE_COUNT] = {&s->airspeed_mps, &s->alpha_rad, &s->beta_rad, &s->phi_rad,
-                                   &s->theta_rad,    &s->psi_rad,   &s->p_rps,    &s->q_rps,
-                                   &s->r_rps,        &s->north_m,   &s->east_m,   &s->altitude_m,
-                                   &s->power_pct,    &s->stab_left_rad, &s->stab_right_rad,
-                                   &s->aileron_rad,  &s->rudder_rad};
-    return m[i];
-}
-
-/* lengths and speeds are in feet inside the plant */
-static int is_length(int i)
-{
-    return i == X_VT || i == X_NORTH || i == X_EAST || i == X_ALT;
-}
-
+/* lengths and speeds are in feet inside the plant; the rest is shared */
 void f16d_state_to_internal(const f16d_state *s, double *x)
 {
-    f16d_state c = *s;
-    for (int i = 0; i < X_COUNT; i++) {
-        double v = *member(&c, i);
-        x[i] = is_length(i) ? v / F16D_M_PER_FT : v;
-    }
+    const double m = F16D_M_PER_FT; /* divide, as the API always has */
+    x[X_VT] = s->airspeed_mps / m;
+    x[X_ALPHA] = s->alpha_rad;
+    x[X_BETA] = s->beta_rad;
+    x[X_PHI] = s->phi_rad;
+    x[X_THETA] = s->theta_rad;
+    x[X_PSI] = s->psi_rad;
+    x[X_P] = s->p_rps;
+    x[X_Q] = s->q_rps;
+    x[X_R] = s->r_rps;
+    x[X_NORTH] = s->north_m / m;
+    x[X_EAST] = s->east_m / m;
+    x[X_ALT] = s->altitude_m / m;
+    x[X_POW] = s->power_pct;
+    x[X_STAB_L] = s->stab_left_rad;
+    x[X_STAB_R] = s->stab_right_rad;
+    x[X_AIL] = s->aileron_rad;
+    x[X_RUD] = s->rudder_rad;
 }
 
 void f16d_state_from_internal(const double *x, f16d_state *s)
 {
-    for (int i = 0; i < X_COUNT; i++)
-        *member(s, i) = is_length(i) ? x[i] * F16D_M_PER_FT : x[i];
+    const double m = F16D_M_PER_FT;
+    s->airspeed_mps = x[X_VT] * m;
+    s->alpha_rad = x[X_ALPHA];
+    s->beta_rad = x[X_BETA];
+    s->phi_rad = x[X_PHI];
+    s->theta_rad = x[X_THETA];
+    s->psi_rad = x[X_PSI];
+    s->p_rps = x[X_P];
+    s->q_rps = x[X_Q];
+    s->r_rps = x[X_R];
+    s->north_m = x[X_NORTH] * m;
+    s->east_m = x[X_EAST] * m;
+    s->altitude_m = x[X_ALT] * m;
+    s->power_pct = x[X_POW];
+    s->stab_left_rad = x[X_STAB_L];
+    s->stab_right_rad = x[X_STAB_R];
+    s->aileron_rad = x[X_AIL];
+    s->rudder_rad = x[X_RUD];
 }
 
 void f16d_state_rate_from_internal(const double *xd, f16d_state *s)

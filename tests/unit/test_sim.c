@@ -180,7 +180,7 @@ static void bad_arguments_should_return_errors(void **state)
     f16d_sim *sim = NULL;
     assert_int_equal(f16d_sim_new(&sim, &cfg), F16D_E_INVALID_ARG);
     assert_null(sim);
-    cfg.dt_s = NAN;
+    cfg.dt_s = (double)NAN;
     assert_int_equal(f16d_sim_new(&sim, &cfg), F16D_E_INVALID_ARG);
     f16d_sim_config_default(&cfg);
     cfg.integrator = (f16d_integrator)7;
@@ -190,13 +190,13 @@ static void bad_arguments_should_return_errors(void **state)
     assert_int_equal(f16d_sim_set_dt(sim, 0.0), F16D_E_INVALID_ARG);
     assert_non_null(strstr(f16d_sim_errmsg(sim), "dt"));
     assert_int_equal(f16d_sim_set_dt(sim, -1.0), F16D_E_INVALID_ARG);
-    assert_int_equal(f16d_sim_set_xcg(sim, NAN), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_set_xcg(sim, (double)NAN), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_sim_set_integrator(sim, (f16d_integrator)-1), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_sim_set_state(sim, NULL), F16D_E_INVALID_ARG);
     f16d_state s;
     f16d_sim_get_state(sim, &s);
     f16d_state bad = s;
-    bad.alpha_rad = NAN;
+    bad.alpha_rad = (double)NAN;
     assert_int_equal(f16d_sim_set_state(sim, &bad), F16D_E_INVALID_ARG);
     assert_non_null(strstr(f16d_sim_errmsg(sim), "alpha_rad"));
     bad = s;
@@ -206,12 +206,12 @@ static void bad_arguments_should_return_errors(void **state)
     assert_int_equal(f16d_sim_set_controls(sim, &c), F16D_E_INVALID_ARG);
     assert_non_null(strstr(f16d_sim_errmsg(sim), "throttle"));
     c.throttle = 0.5;
-    c.rudder_rad = INFINITY;
+    c.rudder_rad = (double)INFINITY;
     assert_int_equal(f16d_sim_set_controls(sim, &c), F16D_E_INVALID_ARG);
     double u3[3] = {0, 0, 0};
     assert_int_equal(f16d_sim_set_control_vector(sim, 0.5, u3, 3), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_sim_set_control_vector(sim, 0.5, NULL, 4), F16D_E_INVALID_ARG);
-    assert_int_equal(f16d_sim_run_until(sim, NAN), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_run_until(sim, (double)NAN), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_sim_derivatives(sim, NULL, &c, 1, &s, NULL), F16D_E_INVALID_ARG);
     /* finite but absurd: 1e300 m/s overflows the dynamic pressure */
     bad = s;
@@ -220,7 +220,7 @@ static void bad_arguments_should_return_errors(void **state)
     f16d_state xd_bad;
     assert_int_equal(f16d_sim_derivatives(sim, &bad, &c, 1, &xd_bad, NULL), F16D_E_DIVERGED);
     assert_non_null(strstr(f16d_sim_errmsg(sim), "not finite"));
-    f16d_trim_request q = {3000.0, NAN, 0, 0, 0, 0};
+    f16d_trim_request q = {3000.0, (double)NAN, 0, 0, 0, 0};
     f16d_trim_result r;
     assert_int_equal(f16d_sim_trim(sim, &q, &r), F16D_E_INVALID_ARG);
     q.airspeed_mps = 150.0;
