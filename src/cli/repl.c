@@ -178,8 +178,16 @@ static int collect(lua_State *L)
                 if (lua_type(L, -1) == LUA_TTABLE)
                     add_fields(L, -1, k, '.');
                 if (lua_getmetatable(L, -1)) {
-                    if (lua_getfield(L, -1, "__index") == LUA_TTABLE)
+                    int ty = lua_getfield(L, -1, "__index");
+                    if (ty == LUA_TTABLE) {
                         add_fields(L, -1, k, ':');
+                    } else if (ty == LUA_TFUNCTION && lua_getupvalue(L, -1, 1)) {
+                        /* the bindings' __index closures keep their methods
+                         * table as the first upvalue (e.g. the sim) */
+                        if (lua_type(L, -1) == LUA_TTABLE)
+                            add_fields(L, -1, k, ':');
+                        lua_pop(L, 1);
+                    }
                     lua_pop(L, 2);
                 }
             }
@@ -229,6 +237,8 @@ static char **complete(const char *text, int start, int end)
 {
     (void)start;
     (void)end;
+    /* no space after a completed word: property paths sit inside strings */
+    rl_completion_append_character = '\0';
     return rl_completion_matches(text, generator);
 }
 
