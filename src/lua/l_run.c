@@ -398,6 +398,10 @@ static int m_run(lua_State *L)
         l_sim_advance(L, 1, s, k);
         done += k;
         sample(L, s, w, log_idx, ids, n_ids, mn, mx, row++);
+        /* l_sim_advance checks the interrupt flag between its own blocks
+         * only; a run of short advances (every = 1) checks it here */
+        if ((row & 255) == 0 && done < n_steps && l_interrupted(L))
+            luaL_error(L, "interrupted at t = %f s", f16d_sim_time(s->sim));
     }
     if (log_idx) {
         lua_pushinteger(L, row - 1);

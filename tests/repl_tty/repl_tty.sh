@@ -1,0 +1,46 @@
+#!/bin/sh
+# repl_tty.sh F16DAMAGE WORKDIR — the REPL on a real terminal (tmux): tab
+# completion of a method and of a property path, line editing history in
+# $HOME/.f16damage_history, and Ctrl-C interrupting a long sim:run without
+# ending the session. Skips (exit 77) when tmux is not installed.
+set -eu
+bin=$1 work=$2
+command -v tmux >/dev/null 2>&1 || { echo "tmux not installed: skipped"; exit 77; }
+rm -rf "$work"
+mkdir -p "$work/home"
+sock="$work/tmux.sock"
+t() { tmux -S "$sock" "$@"; }
+screen() { t capture-pane -t r -p; }
+wait_for() { # PATTERN: poll the screen for up to 10 s
+    i=0
+    while ! screen | grep -q -- "$1"; do
+        i=$((i + 1))
+        if [ $i -gt 100 ]; then
+            echo "timed out waiting for: $1" >&2
+            screen >&2
+            t kill-server 2>/dev/null || true
+            exit 1
+        fi
+        sleep 0.1
+    done
+}
+trap 't kill-server 2>/dev/null || true' EXIT
+HOME="$work/home" t new-session -d -s r -x 120 -y 40 "HOME='$work/home' '$bin' repl"
+wait_for "REPL"
+# completion: method, then property path (no space inserted inside the string)
+t send-keys -t r 'sim:ge' Tab
+t send-keys -t r '("aero/alph' Tab
+t send-keys -t r '")' Enter
+wait_for '^0\.0[0-9]'
+screen | grep -q 'sim:get("aero/alpha-rad")' || { echo "completion did not give sim:get(\"aero/alpha-rad\")" >&2; screen >&2; exit 1; }
+# Ctrl-C interrupts a long run (20 M steps of 10 us); the session goes on
+t send-keys -t r 'long = f16damage.sim{dt = 1e-5}; long:trim{altitude_m = 3000, airspeed_mps = 150}; long:run{until_s = 200}' Enter
+sleep 1
+t send-keys -t r C-c
+wait_for 'interrupted'
+t send-keys -t r 'print("still " .. "here")' Enter
+wait_for '^still here'
+t send-keys -t r C-d
+sleep 0.5
+grep -q 'still' "$work/home/.f16damage_history" || { echo "no history written" >&2; exit 1; }
+echo "repl on a terminal: ok"
