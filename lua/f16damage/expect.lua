@@ -38,15 +38,20 @@ local function sampler(log)
   return function(i) row = i return view end
 end
 
+-- compile(pred, where) -> fn(sample) -> ok[, message], paths, describe.
+-- A {path, op, value} predicate returns no message: its describe(sample)
+-- formats one, called only for the row that is reported (formatting it on
+-- every row evaluated was most of the cost of a long `always`).
 local function compile(pred, where)
-  if type(pred) == "function" then return pred, {} end
+  if type(pred) == "function" then return pred, {}, nil end
   if type(pred) == "table" and type(pred[1]) == "string" and ops[pred[2]] and type(pred[3]) == "number" then
     local path, op, value = pred[1], pred[2], pred[3]
     local f = ops[op]
     return function(s)
-      local v = s[path]
-      return f(v, value), ("%s = %.6g (want %s %.6g)"):format(path, v, op, value)
-    end, { path }
+      return f(s[path], value)
+    end, { path }, function(s)
+      return ("%s = %.6g (want %s %.6g)"):format(path, s[path], op, value)
+    end
   end
   error(where .. ": predicate must be a function or {path, op, value}", 3)
 end
@@ -55,13 +60,14 @@ local function check_name(name, where)
   if type(name) ~= "string" then error(where .. ": name (string) expected", 3) end
 end
 
-local function eval_rows(run, fn, i0, i1, want_all)
+local function eval_rows(run, fn, i0, i1, want_all, describe)
   local at = sampler(run.log)
   local t = run.log[TIME]
   local last_msg
   for i = i0, i1 do
     local ok, msg = fn(at(i))
     if want_all and not ok then
+      if msg == nil and describe then msg = describe(at(i)) end
       return false, ("fails at t=%.4f s: %s"):format(t[i], msg or "predicate false")
     elseif not want_all and ok then
       return true, ("holds at t=%.4f s"):format(t[i])
@@ -69,6 +75,7 @@ local function eval_rows(run, fn, i0, i1, want_all)
     last_msg = msg
   end
   if want_all then return true, "held" end
+  if last_msg == nil and describe and i1 >= i0 then last_msg = describe(at(i1)) end
   return false, ("never held%s"):format(last_msg and ("; last: " .. last_msg) or "")
 end
 
@@ -88,12 +95,14 @@ end
 --- expect.at(name, t_s, pred): pred holds at the first sample at or after t_s.
 function M.at(name, t_s, pred)
   check_name(name, "expect.at")
-  local fn, paths = compile(pred, "expect.at")
+  local fn, paths, describe = compile(pred, "expect.at")
   return { name = name, kind = "at", paths = paths, check = function(run)
     local t = run.log[TIME]
     for i = 1, run.log.n do
       if t[i] >= t_s - EPS_T then
-        local ok, msg = fn(sampler(run.log)(i))
+        local sample = sampler(run.log)(i)
+        local ok, msg = fn(sample)
+        if msg == nil and describe then msg = describe(sample) end
         return ok and true or false, ("at t=%.4f s: %s"):format(t[i], msg or (ok and "true" or "false"))
       end
     end
@@ -104,20 +113,20 @@ end
 --- expect.within(name, t0_s, t1_s, pred): pred holds at every sample in [t0, t1].
 function M.within(name, t0_s, t1_s, pred)
   check_name(name, "expect.within")
-  local fn, paths = compile(pred, "expect.within")
+  local fn, paths, describe = compile(pred, "expect.within")
   return { name = name, kind = "within", paths = paths, check = function(run)
     local i0, i1 = window(run, t0_s, t1_s)
     if not i0 then return false, ("no sample in [%g, %g] s"):format(t0_s, t1_s) end
-    return eval_rows(run, fn, i0, i1, true)
+    return eval_rows(run, fn, i0, i1, true, describe)
   end }
 end
 
 --- expect.always(name, pred): pred holds at every sample of the run.
 function M.always(name, pred)
   check_name(name, "expect.always")
-  local fn, paths = compile(pred, "expect.always")
+  local fn, paths, describe = compile(pred, "expect.always")
   return { name = name, kind = "always", paths = paths, check = function(run)
-    return eval_rows(run, fn, 1, run.log.n, true)
+    return eval_rows(run, fn, 1, run.log.n, true, describe)
   end }
 end
 
@@ -125,20 +134,20 @@ end
 --- (of the window when given).
 function M.eventually(name, pred, t0_s, t1_s)
   check_name(name, "expect.eventually")
-  local fn, paths = compile(pred, "expect.eventually")
+  local fn, paths, describe = compile(pred, "expect.eventually")
   return { name = name, kind = "eventually", paths = paths, check = function(run)
     local i0, i1 = window(run, t0_s or -math.huge, t1_s or math.huge)
     if not i0 then return false, "no sample in the window" end
-    return eval_rows(run, fn, i0, i1, false)
+    return eval_rows(run, fn, i0, i1, false, describe)
   end }
 end
 
 --- expect.final(name, pred): pred holds at the last sample.
 function M.final(name, pred)
   check_name(name, "expect.final")
-  local fn, paths = compile(pred, "expect.final")
+  local fn, paths, describe = compile(pred, "expect.final")
   return { name = name, kind = "final", paths = paths, check = function(run)
-    return eval_rows(run, fn, run.log.n, run.log.n, true)
+    return eval_rows(run, fn, run.log.n, run.log.n, true, describe)
   end }
 end
 

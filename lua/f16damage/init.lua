@@ -11,10 +11,11 @@ M.controllers = require "f16damage.controllers"
 
 local known = { name = true, description = true, seed = true, setup = true, until_s = true,
                 every = true, record = true, expect = true, csv = true, summary = true,
-                tags = true }
+                tags = true, envelope = true }
 
 --- f16damage.scenario{name=, setup=fn(ctx) -> sim, until_s=, every=, record={paths},
---- expect={...}}: checks the table and returns it (the file returns this).
+--- expect={...}, envelope=policy|{policy=, limits...}}: checks the table and
+--- returns it (the file returns this).
 function M.scenario(t)
   if type(t) ~= "table" then error("scenario: table expected", 2) end
   for k in pairs(t) do

@@ -4,7 +4,10 @@
 -- CSV/JSON outputs the engine asked for (f16damage run/test --csv/--json),
 -- and, when opts.evaluate, evaluates t.expect. A bit_identical_until
 -- expectation triggers a second, healthy run of the same setup (every
--- damage-adding call is a no-op in it). Returns {{name=, passed=, message=}}.
+-- damage-adding call is a no-op in it). t.envelope (a policy string or an
+-- envelope table) is applied to the sim setup returns. An expectation
+-- whose check raises makes the run fail (outputs left *.incomplete).
+-- Returns {{name=, passed=, message=}}.
 local f16 = require "f16damage"
 
 local M = {}
@@ -33,8 +36,9 @@ end
 local function make_sim(t, ctx)
   local sim = t.setup(ctx)
   if type(sim) ~= "userdata" or type(sim.run) ~= "function" then
-    error(("scenario '%s': setup must return a sim, got %s"):format(t.name, type(sim)), 0)
+    error(("%s: scenario '%s': setup must return a sim, got %s"):format(f16._where(t.setup), t.name, type(sim)), 0)
   end
+  if t.envelope ~= nil then sim:set_envelope(t.envelope) end
   return sim
 end
 
@@ -61,20 +65,26 @@ function M.run(t, opts)
   local paths = paths_of(t)
   local sim = make_sim(t, ctx)
   local log = {}
-  local summary = sim:run { until_s = until_s, every = every, properties = paths, log = log,
-                            csv = ctx.csv or t.csv, summary = ctx.json or t.summary }
   local results = {}
-  if opts.evaluate and t.expect then
+  -- The expectations are evaluated inside the run (on_finish, before the
+  -- outputs are committed): a check that raises is a fault of the scenario,
+  -- not a verdict, so the run fails and its outputs stay *.incomplete.
+  local function evaluate(summary)
     local run = { log = log, summary = summary, sim = sim }
     for _, e in ipairs(t.expect) do
       if e.needs_healthy and not run.healthy then
         run.healthy = healthy_run(t, ctx, { until_s = until_s, every = every, paths = paths })
       end
       local ok, passed, msg = pcall(e.check, run)
-      if not ok then passed, msg = false, "error: " .. tostring(passed) end
+      if not ok then
+        error(("expectation '%s' raised an error: %s"):format(tostring(e.name), tostring(passed)), 0)
+      end
       results[#results + 1] = { name = e.name, passed = passed and true or false, message = msg or "" }
     end
   end
+  local summary = sim:run { until_s = until_s, every = every, properties = paths, log = log,
+                            csv = ctx.csv or t.csv, summary = ctx.json or t.summary,
+                            on_finish = opts.evaluate and t.expect and evaluate or nil }
   sim:close()
   return results, summary, log
 end

@@ -84,6 +84,15 @@ F16D_API f16d_status f16d_lua_set_until(f16d_lua *eng, double until_s);
 F16D_API f16d_status f16d_lua_set_outputs(f16d_lua *eng, const char *csv_path,
                                           const char *json_path);
 
+/** Overrides the validity-envelope policy ("warn", "stop" or "ignore";
+ *  NULL = none) of every sim the scripts create or reconfigure, whatever
+ *  the scenario asks (f16damage run/test --envelope). */
+F16D_API f16d_status f16d_lua_set_envelope_policy(f16d_lua *eng, const char *policy);
+/** Receives every envelope warning of the engine's sims, one line each
+ *  (policy "warn": once per quantity and sim). The warnings are also in
+ *  each run's JSON summary ("warnings") and in sim:warnings(). */
+F16D_API void f16d_lua_set_warning_callback(f16d_lua *eng, f16d_warning_callback cb, void *user);
+
 /* ===================================================================== */
 /* Running                                                                */
 /* ===================================================================== */

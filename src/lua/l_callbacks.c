@@ -8,7 +8,10 @@
  * propagate normally. on_event and control logic are called by the C
  * engine: they run under lua_pcall, a failure is stored in the sim and
  * reported as F16D_E_CALLBACK, and the binding raises it once the engine
- * call has returned — no longjmp ever crosses an engine frame.
+ * call has returned — no longjmp ever crosses an engine frame. An error
+ * about what a callback returned names where the function is defined
+ * ("file.lua:7: on_step must return ..."), since no frame of the user's
+ * script is running when the value is checked.
  */
 #include <math.h>
 #include <stdio.h>
@@ -84,12 +87,17 @@ static f16d_status logic_fn(void *user, double t_s, int channel, double u_in, do
     int isnum = 0;
     double v = lua_tonumberx(L, -1, &isnum);
     if (!isnum || lua_type(L, -1) != LUA_TNUMBER || !isfinite(v)) {
+        /* Name the user's function (where it is defined), not our frame. */
         char what[96];
         callback_name(what, sizeof what, "control_logic", lg->surface);
-        snprintf(s->cb_err, sizeof s->cb_err, "%s must return a finite number, got %s", what,
-                 lua_type(L, -1) == LUA_TNUMBER ? "a non-finite number" : luaL_typename(L, -1));
+        const char *got = lua_type(L, -1) == LUA_TNUMBER ? "a non-finite number"
+                                                          : luaL_typename(L, -1);
+        lua_rawgeti(L, LUA_REGISTRYINDEX, lg->fn_ref);
+        l_push_where(L, -1);
+        snprintf(s->cb_err, sizeof s->cb_err, "%s: %s must return a finite number, got %s",
+                 lua_tostring(L, -1), what, got);
         s->cb_err_set = 1;
-        lua_pop(L, 1);
+        lua_pop(L, 3);
         return F16D_E_CALLBACK;
     }
     lua_pop(L, 1);
@@ -267,7 +275,9 @@ static void eval_triggers(lua_State *L, int sim_idx, l_sim *s)
         l_stateview_push(L, sim_idx);
         lua_call(L, 1, 1);
         if (!lua_isboolean(L, -1))
-            luaL_error(L, "when: predicate must return a boolean, got %s", luaL_typename(L, -1));
+            l_callback_error(L, s->triggers[i].pred_ref,
+                             "when: predicate must return a boolean, got %s",
+                             luaL_typename(L, -1));
         int now = lua_toboolean(L, -1);
         lua_pop(L, 1);
         l_trigger *tr = &s->triggers[i];
@@ -341,8 +351,8 @@ static void apply_commands(lua_State *L, l_sim *s, int t, int keys_idx)
         int ty = lua_rawget(L, t);
         if (ty != LUA_TNIL) {
             if (ty != LUA_TNUMBER)
-                luaL_error(L, "on_step: command '%s' must be a number, got %s", cmd_names[i],
-                           luaL_typename(L, -1));
+                l_callback_error(L, s->on_step_ref, "on_step: command '%s' must be a number, got %s",
+                                 cmd_names[i], luaL_typename(L, -1));
             v[i] = lua_tonumber(L, -1);
             have |= 1u << i;
         }
@@ -366,7 +376,10 @@ static void apply_commands(lua_State *L, l_sim *s, int t, int keys_idx)
         c.aileron_rad = v[4];
     if (have & 32u)
         c.rudder_rad = v[5];
-    l_sim_raise(L, s, f16d_sim_set_controls(s->sim, &c), "on_step");
+    f16d_status st = f16d_sim_set_controls(s->sim, &c);
+    if (st != F16D_OK)
+        l_callback_error(L, s->on_step_ref, "on_step returned a bad command: %s: %s",
+                         f16d_strerror(st), f16d_sim_errmsg(s->sim));
     s->cmd = c;
     s->out_ok = 0;
     s->view_dirty = 1; /* refreshed when the view is next handed out */
@@ -385,8 +398,8 @@ void l_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s, int keys_idx)
     if (ty == LUA_TTABLE && s->sim)
         apply_commands(L, s, lua_gettop(L), keys_idx);
     else if (ty != LUA_TNIL && ty != LUA_TTABLE)
-        luaL_error(L, "on_step must return a table of commands or nil, got %s",
-                   luaL_typename(L, -1));
+        l_callback_error(L, s->on_step_ref, "on_step must return a table of commands or nil, got %s",
+                         luaL_typename(L, -1));
     lua_pop(L, 1);
 }
 

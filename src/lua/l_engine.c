@@ -240,6 +240,26 @@ f16d_status f16d_lua_set_outputs(f16d_lua *e, const char *csv_path, const char *
     return st;
 }
 
+f16d_status f16d_lua_set_envelope_policy(f16d_lua *e, const char *policy)
+{
+    if (!e)
+        return F16D_E_INVALID_ARG;
+    if (policy && strcmp(policy, "warn") != 0 && strcmp(policy, "stop") != 0 &&
+        strcmp(policy, "ignore") != 0) {
+        set_err(e, "envelope policy must be warn, stop or ignore");
+        return F16D_E_INVALID_ARG;
+    }
+    return reg_set_str(e, L_REG_ENVPOLICY, NULL, policy, 0);
+}
+
+void f16d_lua_set_warning_callback(f16d_lua *e, f16d_warning_callback cb, void *user)
+{
+    if (!e)
+        return;
+    e->warn.fn = cb;
+    e->warn.user = user;
+}
+
 /* ---------------------------------------------------------- loading */
 static f16d_status after_load(f16d_lua *e, int rc)
 {

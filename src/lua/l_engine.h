@@ -36,6 +36,8 @@ struct f16d_lua {
 
     l_sim *host;
     int host_ref;
+
+    l_warn_sink warn; /* envelope warnings of every sim (registry L_REG_WARN) */
 };
 
 /* l_sandbox.c */

@@ -27,6 +27,22 @@
 #define L_REG_DT "f16damage.dt_override"    /* number, > 0 to override dt */
 #define L_REG_ENGINE "f16damage.engine"     /* light userdata: the engine's interrupt flag */
 #define L_REG_PROGRESS "f16damage.progress" /* light userdata: double, sim time reached */
+#define L_REG_WARN "f16damage.warn"         /* light userdata: the engine's l_warn_sink */
+#define L_REG_ENVPOLICY "f16damage.envelope_policy" /* string: overrides every sim's policy */
+
+/* Where envelope warnings go besides the sim's own list (the CLI prints
+ * them); fn may be NULL. Owned by the engine, outlives every sim. */
+typedef struct l_warn_sink {
+    f16d_warning_callback fn;
+    void *user;
+} l_warn_sink;
+
+#define L_MAX_WARNINGS 64 /* kept per sim (warn-once per quantity keeps it short) */
+
+/* The state fields in f16d_state order, for tables and JSON. */
+#define L_STATE_FIELDS(X) X(airspeed_mps) X(alpha_rad) X(beta_rad) X(phi_rad) X(theta_rad) \
+    X(psi_rad) X(p_rps) X(q_rps) X(r_rps) X(north_m) X(east_m) X(altitude_m) X(power_pct) \
+    X(stab_left_rad) X(stab_right_rad) X(aileron_rad) X(rudder_rad)
 
 /* ----------------------------------------------------------- properties */
 typedef enum l_prop_group {
@@ -118,6 +134,17 @@ typedef struct l_sim {
 
     l_prop_ref *props;      /* every property of this aircraft */
     size_t n_props;
+    char (*sec_names)[F16D_NAME_MAX]; /* section names by index, resolved once */
+    size_t n_sec;
+
+    /* Envelope warnings (f16d_sim_set_warning_callback): kept here for the
+     * run summary, and passed on to the engine's sink. */
+    char *warnings[L_MAX_WARNINGS];
+    size_t n_warnings;
+    l_warn_sink *warn_sink;
+    /* the status of the step that stopped the last run (F16D_OK: none) */
+    f16d_status stop_status;
+    char stop_quantity[32];
 
     /* The engine's "sim time reached" slot (NULL in a stock lua): written
      * after each step, so an interrupt can say where the run stopped. */
@@ -133,7 +160,14 @@ void l_sim_push_self(lua_State *L, l_sim *s); /* the userdata of s */
 void l_sim_refresh_state(l_sim *s);         /* fills s->state if stale */
 void l_sim_refresh_controls(l_sim *s, int eff); /* s->cmd, and s->eff if eff */
 int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what);
+/* The same; where = 0: no "file:line:" of the caller (a step's failure is
+ * the model's, not a line of the script that asked for the steps). */
+int l_sim_raise_at(lua_State *L, l_sim *s, f16d_status st, const char *what, int where);
 int l_sim_healthy_run(lua_State *L);        /* nonzero in the healthy comparison run */
+/* Pushes "SRC:LINE" where the function at idx is defined ("?" for a C function). */
+void l_push_where(lua_State *L, int idx);
+/* Raises "SRC:LINE: <fmt...>" naming where the callback (registry ref) is defined. */
+int l_callback_error(lua_State *L, int fn_ref, const char *fmt, ...);
 
 /* ----------------------------------------------------------- events (l_event.c) */
 void l_event_register(lua_State *L, int module_idx);

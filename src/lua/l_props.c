@@ -151,7 +151,15 @@ void l_props_init(lua_State *L, l_sim *s)
     lua_createtable(L, 0, (int)(n + sizeof aliases / sizeof aliases[0]));
     for (size_t i = 0; i < N_DEFS; i++, k++)
         s->props[k].def = &defs[i];
+    /* The section names, resolved once: the loss getter runs every sample. */
+    s->sec_names = n_sec ? (char (*)[F16D_NAME_MAX])calloc(n_sec, F16D_NAME_MAX) : NULL;
+    if (n_sec && !s->sec_names)
+        luaL_error(L, "not enough memory");
+    s->n_sec = n_sec;
     for (size_t i = 0; i < n_sec; i++, k++) {
+        f16d_section_info si;
+        if (f16d_aircraft_section(ac, i, &si) == F16D_OK)
+            memcpy(s->sec_names[i], si.name, sizeof si.name);
         s->props[k].def = &section_def;
         s->props[k].index = i;
     }
@@ -260,10 +268,9 @@ double l_prop_get(lua_State *L, l_sim *s, const l_prop_ref *ref)
         return d->offset ? (double)e.hard_failure : e.thrust_factor;
     }
     case LP_SECTION: {
-        f16d_section_info si;
         double f = (double)NAN;
-        if (f16d_aircraft_section(f16d_damage_aircraft(s->damage), ref->index, &si) == F16D_OK)
-            f16d_damage_section_loss(s->damage, si.name, &f);
+        if (ref->index < s->n_sec)
+            f16d_damage_section_loss(s->damage, s->sec_names[ref->index], &f);
         return f;
     }
     case LP_SURFACE: {
@@ -298,9 +305,8 @@ void l_prop_set(lua_State *L, l_sim *s, const l_prop_ref *ref, double v)
         memset(&ev, 0, sizeof ev);
         ev.type = F16D_EVENT_SECTION_LOSS;
         l_prop_name(ref, s->damage, ev.label, sizeof ev.label);
-        f16d_section_info si;
-        f16d_aircraft_section(f16d_damage_aircraft(s->damage), ref->index, &si);
-        memcpy(ev.section_loss.section, si.name, sizeof si.name);
+        if (ref->index < s->n_sec)
+            memcpy(ev.section_loss.section, s->sec_names[ref->index], F16D_NAME_MAX);
         ev.section_loss.loss_fraction = v;
         ev.trigger_time_s = l_sim_time(s);
         if (l_sim_healthy_run(L))

@@ -2,13 +2,15 @@
  * l_run.c — stepping and runs: the step loop shared by sim:step and
  * sim:run (per-step Lua work only when callbacks are registered, otherwise
  * whole blocks of C steps), and sim:run{until_s=, log=path|table, every=n,
- * properties={...}, summary=path} which samples resolved properties every
+ * properties={...}, summary=path, on_finish=fn} which samples resolved properties every
  * n steps into a CSV file (header of property paths) or a Lua table, and
  * writes a JSON summary (events fired, min/max of logged quantities, final
- * state, seed, versions). Files are written atomically (io/atomic_file.h:
+ * state, envelope warnings, seed, versions); on_finish(summary) runs before
+ * the outputs are committed. Files are written atomically (io/atomic_file.h:
  * a temporary beside the final name, fsync, rename) when the run completes;
  * a failed run leaves "<path>.incomplete" and no complete-looking file (a
- * to-be-closed writer does this on any error, a full disk included).
+ * to-be-closed writer does this on any error, a full disk included); the
+ * incomplete summary says why, when, which quantity, and the last state.
  */
 #include <cjson/cJSON.h>
 #include <errno.h>
@@ -23,10 +25,36 @@
 #define BLOCK_STEPS 4096u /* C steps between interrupt checks when no Lua runs */
 
 /* ---------------------------------------------------------- step loop */
+/* The quantity named by a stopping step's message: "state 'X' became ..."
+ * (divergence) or "t = T s: alpha ..." (envelope), as a state key. */
+static void stop_quantity(const char *msg, f16d_status st, char *buf, size_t n)
+{
+    static const char *const env[][2] = {{"alpha", "alpha_rad"}, {"beta", "beta_rad"},
+                                         {"airspeed", "airspeed_mps"},
+                                         {"altitude", "altitude_m"}};
+    const char *p;
+    buf[0] = 0;
+    if (!msg)
+        return;
+    if (st == F16D_E_DIVERGED && (p = strstr(msg, "state '")) != NULL) {
+        p += 7;
+        size_t k = strcspn(p, "'");
+        snprintf(buf, n, "%.*s", (int)(k < n ? k : n - 1), p);
+    } else if (st == F16D_E_ENVELOPE && (p = strstr(msg, " s: ")) != NULL) {
+        p += 4;
+        for (size_t i = 0; i < sizeof env / sizeof env[0]; i++)
+            if (strncmp(p, env[i][0], strlen(env[i][0])) == 0)
+                snprintf(buf, n, "%s", env[i][1]);
+    }
+}
+
 static void check_step(lua_State *L, l_sim *s, f16d_status st)
 {
-    if (st != F16D_OK || s->cb_err_set)
-        l_sim_raise(L, s, st == F16D_OK ? F16D_E_CALLBACK : st, "step");
+    if (st != F16D_OK || s->cb_err_set) {
+        s->stop_status = st == F16D_OK ? F16D_E_CALLBACK : st;
+        stop_quantity(f16d_sim_errmsg(s->sim), st, s->stop_quantity, sizeof s->stop_quantity);
+        l_sim_raise_at(L, s, st == F16D_OK ? F16D_E_CALLBACK : st, "step", 0);
+    }
 }
 
 void l_sim_advance(lua_State *L, int sim_idx, l_sim *s, uint64_t n_steps)
@@ -72,12 +100,59 @@ typedef struct writer {
     int csv_committed;     /* the CSV is already under its final name */
     char csv_path[1024], json_path[1024];
     int committed;
+    l_sim *sim;            /* for the incomplete summary: where the run stopped */
+    size_t warn0;          /* the sim's warnings before this run */
+    cJSON *js;             /* the summary while on_finish runs, freed by close */
 } writer;
 
 static void w_free_buffer(writer *w)
 {
     free(w->buffer);
     w->buffer = NULL;
+}
+
+static void add_warnings(cJSON *o, const l_sim *s, size_t from)
+{
+    cJSON *a = cJSON_AddArrayToObject(o, "warnings");
+    for (size_t i = from; s && i < s->n_warnings; i++)
+        cJSON_AddItemToArray(a, cJSON_CreateString(s->warnings[i]));
+}
+
+/* What the incomplete summary says about the stop: the message (its first
+ * line; the traceback follows in "traceback"), the kind ("diverged",
+ * "envelope" or "error"), the quantity, and the time, step count and
+ * state of the last finite state (the sim keeps it after a failed step). */
+static void add_stop(cJSON *o, writer *w, const char *why)
+{
+    size_t first = strcspn(why, "\n");
+    char *line = (char *)malloc(first + 1);
+    if (line) {
+        memcpy(line, why, first);
+        line[first] = 0;
+        cJSON_AddStringToObject(o, "error", line);
+        free(line);
+    }
+    if (why[first])
+        cJSON_AddStringToObject(o, "traceback", why + first + 1);
+    l_sim *s = w->sim;
+    if (!s || s->closed || !s->sim)
+        return;
+    f16d_status st = s->stop_status;
+    cJSON_AddStringToObject(o, "stop", st == F16D_E_DIVERGED   ? "diverged"
+                                       : st == F16D_E_ENVELOPE ? "envelope"
+                                                               : "error");
+    if (s->stop_quantity[0] && (st == F16D_E_DIVERGED || st == F16D_E_ENVELOPE))
+        cJSON_AddStringToObject(o, "quantity", s->stop_quantity);
+    cJSON_AddNumberToObject(o, "t_s", f16d_sim_time(s->sim));
+    cJSON_AddNumberToObject(o, "steps", (double)f16d_sim_step_count(s->sim));
+    f16d_state x;
+    if (f16d_sim_get_state(s->sim, &x) == F16D_OK) {
+        cJSON *js = cJSON_AddObjectToObject(o, "last_state");
+#define X(f) cJSON_AddNumberToObject(js, #f, x.f);
+        L_STATE_FIELDS(X)
+#undef X
+    }
+    add_warnings(o, s, w->warn0);
 }
 
 static void mark_incomplete(writer *w, const char *why)
@@ -105,7 +180,7 @@ static void mark_incomplete(writer *w, const char *why)
         char *txt = NULL;
         if (o) {
             cJSON_AddBoolToObject(o, "complete", 0);
-            cJSON_AddStringToObject(o, "error", why ? why : "run stopped");
+            add_stop(o, w, why ? why : "run stopped");
             txt = cJSON_Print(o);
             cJSON_Delete(o);
         }
@@ -126,6 +201,9 @@ static int w_close(lua_State *L)
         w->committed = 1;
         mark_incomplete(w, lua_tostring(L, 2));
     }
+    w->sim = NULL;
+    cJSON_Delete(w->js);
+    w->js = NULL;
     f16d_atomic_abort(&w->csv); /* no-op unless still open */
     w_free_buffer(w);
     return 0;
@@ -156,7 +234,7 @@ static f16d_status write_json_atomic(const char *path, cJSON *o, char *err, size
 
 /* Builds the summary as a Lua table (returned by run) and as JSON. */
 static cJSON *summary(lua_State *L, l_sim *s, const int *ids, size_t n_ids, const double *mn,
-                      const double *mx, double t0, uint64_t steps)
+                      const double *mx, double t0, uint64_t steps, size_t warn0)
 {
     cJSON *o = cJSON_CreateObject();
     cJSON *ev = cJSON_AddArrayToObject(o, "events");
@@ -232,6 +310,13 @@ static cJSON *summary(lua_State *L, l_sim *s, const int *ids, size_t n_ids, cons
     cJSON_AddItemToObject(o, "min", jmin);
     cJSON_AddItemToObject(o, "max", jmax);
     cJSON_AddItemToObject(o, "final", fin);
+    add_warnings(o, s, warn0);
+    lua_createtable(L, (int)(s->n_warnings - warn0), 0);
+    for (size_t i = warn0; i < s->n_warnings; i++) {
+        lua_pushstring(L, s->warnings[i]);
+        lua_rawseti(L, -2, (lua_Integer)(i - warn0) + 1);
+    }
+    lua_setfield(L, -2, "warnings");
     return o;
 }
 
@@ -325,6 +410,10 @@ static int m_run(lua_State *L)
     writer *w = (writer *)lua_newuserdatauv(L, sizeof *w, 0);
     memset(w, 0, sizeof *w);
     w->committed = 1;
+    w->sim = s;
+    w->warn0 = s->n_warnings;
+    s->stop_status = F16D_OK;
+    s->stop_quantity[0] = 0;
     luaL_setmetatable(L, L_WRITER_MT);
     lua_toclose(L, 5);
     int log_idx = 0;
@@ -407,7 +496,19 @@ static int m_run(lua_State *L)
         lua_pushinteger(L, row - 1);
         lua_setfield(L, log_idx, "n");
     }
-    cJSON *js = summary(L, s, ids, n_ids, mn, mx, t0, n_steps);
+    cJSON *js = summary(L, s, ids, n_ids, mn, mx, t0, n_steps, w->warn0);
+    w->js = js; /* freed by the writer if on_finish raises */
+    if (lua_getfield(L, 2, "on_finish") != LUA_TNIL) {
+        /* on_finish(summary): still inside the run, so an error in it
+         * (a failing check of the scenario runner) leaves the outputs
+         * incomplete like any fault of the run */
+        luaL_checktype(L, -1, LUA_TFUNCTION);
+        lua_pushvalue(L, -2);
+        lua_call(L, 1, 0);
+    } else {
+        lua_pop(L, 1);
+    }
+    w->js = NULL;
     char err[1200];
     f16d_status st = F16D_OK;
     if (w->csv.fp) {

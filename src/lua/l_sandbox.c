@@ -259,6 +259,8 @@ static int open_f16damage(lua_State *L)
     lua_setfield(L, LUA_REGISTRYINDEX, L_REG_ENGINE);
     lua_pushlightuserdata(L, &e->t_reached);
     lua_setfield(L, LUA_REGISTRYINDEX, L_REG_PROGRESS);
+    lua_pushlightuserdata(L, &e->warn);
+    lua_setfield(L, LUA_REGISTRYINDEX, L_REG_WARN);
     lua_getglobal(L, "math");
     lua_getfield(L, -1, "randomseed");
     lua_pushinteger(L, (lua_Integer)e->cfg.seed);

@@ -4,12 +4,14 @@
  * constant airspeed, xcg), and the same userdata type wraps a host's damage
  * handle (no plant). Metatable: __index (methods, then the fields state,
  * mass, geometry, controls, t, dt, steps), __gc, __close, __tostring.
- * Also: trim, reset, set_state, set_controls, config.
+ * Also: trim, reset, set_state, set_controls, config, and the validity
+ * envelope (sim{envelope=...}, set_envelope, get_envelope, warnings).
  *
  * The userdata is created in a safe empty state before any resource is
  * acquired, so __gc is always correct; closed objects raise on use.
  */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,6 +78,11 @@ double l_sim_time(const l_sim *s)
  * error first: it is the cause). Returns 0 for tail calls. */
 int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what)
 {
+    return l_sim_raise_at(L, s, st, what, 1);
+}
+
+int l_sim_raise_at(lua_State *L, l_sim *s, f16d_status st, const char *what, int where)
+{
     if (st == F16D_OK)
         return 0;
     if (s->cb_err_set) {
@@ -87,8 +94,42 @@ int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what)
     const char *dmsg = f16d_damage_errmsg(s->damage);
     if ((!msg || !*msg) && dmsg)
         msg = dmsg;
-    return luaL_error(L, "%s: %s%s%s", what, f16d_strerror(st), msg && *msg ? ": " : "",
-                      msg ? msg : "");
+    if (where)
+        luaL_where(L, 1);
+    else
+        lua_pushliteral(L, "");
+    lua_pushfstring(L, "%s: %s%s%s", what, f16d_strerror(st), msg && *msg ? ": " : "",
+                    msg ? msg : "");
+    lua_concat(L, 2);
+    return lua_error(L);
+}
+
+void l_push_where(lua_State *L, int idx)
+{
+    lua_Debug ar;
+    lua_pushvalue(L, idx);
+    if (lua_isfunction(L, -1) && lua_getinfo(L, ">S", &ar) && ar.linedefined > 0)
+        lua_pushfstring(L, "%s:%d", ar.short_src, ar.linedefined);
+    else {
+        lua_pop(L, 1);
+        lua_pushliteral(L, "?");
+    }
+}
+
+int l_callback_error(lua_State *L, int fn_ref, const char *fmt, ...)
+{
+    va_list ap;
+    luaL_checkstack(L, 4, "callback error");
+    lua_rawgeti(L, LUA_REGISTRYINDEX, fn_ref);
+    l_push_where(L, -1);
+    lua_remove(L, -2);
+    va_start(ap, fmt);
+    lua_pushvfstring(L, fmt, ap);
+    va_end(ap);
+    lua_pushliteral(L, ": ");
+    lua_insert(L, -2);
+    lua_concat(L, 3);
+    return lua_error(L);
 }
 
 void l_sim_refresh_state(l_sim *s)
@@ -170,6 +211,161 @@ static const char *const layouts[] = {"split_stab", "legacy", NULL};
 static const char *const physics_names[] = {"seed", "consistent", NULL};
 static const char *const refgeoms[] = {"effective", "base", NULL};
 
+/* ---------------------------------------------------------- envelope */
+static const char *const env_policies[] = {"warn", "stop", "ignore", NULL};
+
+/* The sim's warning callback: keep the line for the run summary and pass
+ * it on to the engine's sink (the CLI prints it). */
+static void on_warning(void *user, const char *msg)
+{
+    l_sim *s = (l_sim *)user;
+    if (s->n_warnings < L_MAX_WARNINGS) {
+        size_t n = strlen(msg) + 1;
+        char *p = (char *)malloc(n);
+        if (p) {
+            memcpy(p, msg, n);
+            s->warnings[s->n_warnings++] = p;
+        }
+    }
+    if (s->warn_sink && s->warn_sink->fn)
+        s->warn_sink->fn(s->warn_sink->user, msg);
+}
+
+static int policy_index(const char *name)
+{
+    for (int i = 0; name && env_policies[i]; i++)
+        if (strcmp(name, env_policies[i]) == 0)
+            return i;
+    return -1;
+}
+
+/* Reads {policy=, alpha_min_rad=, alpha_max_rad=, beta_max_rad=,
+ * airspeed_min_mps=, altitude_min_m=} at idx over the sim's envelope (the
+ * engine's --envelope override wins over the policy) and sets it. */
+static void apply_envelope(lua_State *L, l_sim *s, int idx, const char *what)
+{
+    static const char *const keys[] = {"policy", "alpha_min_rad", "alpha_max_rad",
+                                       "beta_max_rad", "airspeed_min_mps", "altitude_min_m",
+                                       NULL};
+    f16d_envelope env;
+    idx = lua_absindex(L, idx);
+    f16d_sim_get_envelope(s->sim, &env);
+    if (lua_isstring(L, idx)) { /* envelope = "stop": the policy alone */
+        lua_createtable(L, 0, 1);
+        lua_pushvalue(L, idx);
+        lua_setfield(L, -2, "policy");
+        lua_replace(L, idx);
+    }
+    if (!lua_istable(L, idx))
+        luaL_error(L, "%s: envelope: table {policy=, alpha_min_rad=, ...} expected, got %s", what,
+                   luaL_typename(L, idx));
+    lua_pushnil(L);
+    while (lua_next(L, idx)) {
+        int k = -1;
+        if (lua_type(L, -2) == LUA_TSTRING)
+            for (int i = 0; keys[i]; i++)
+                if (strcmp(lua_tostring(L, -2), keys[i]) == 0)
+                    k = i;
+        if (k < 0)
+            luaL_error(L, "%s: envelope: unknown field '%s'", what,
+                       lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?");
+        if (k == 0) {
+            int p = lua_type(L, -1) == LUA_TSTRING ? policy_index(lua_tostring(L, -1)) : -1;
+            if (p < 0)
+                luaL_error(L, "%s: envelope: policy must be \"warn\", \"stop\" or \"ignore\"",
+                           what);
+            env.policy = (f16d_envelope_policy)p;
+        } else {
+            if (lua_type(L, -1) != LUA_TNUMBER)
+                luaL_error(L, "%s: envelope: field '%s': number expected, got %s", what, keys[k],
+                           luaL_typename(L, -1));
+            double v = lua_tonumber(L, -1);
+            switch (k) {
+            case 1: env.alpha_min_rad = v; break;
+            case 2: env.alpha_max_rad = v; break;
+            case 3: env.beta_max_rad = v; break;
+            case 4: env.airspeed_min_mps = v; break;
+            default: env.altitude_min_m = v; break;
+            }
+        }
+        lua_pop(L, 1);
+    }
+    if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_ENVPOLICY) == LUA_TSTRING) {
+        int p = policy_index(lua_tostring(L, -1));
+        if (p >= 0)
+            env.policy = (f16d_envelope_policy)p;
+    }
+    lua_pop(L, 1);
+    l_sim_raise(L, s, f16d_sim_set_envelope(s->sim, &env), what);
+}
+
+/* The engine's policy override on a new sim without an envelope option. */
+static void override_policy(lua_State *L, l_sim *s)
+{
+    if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_ENVPOLICY) == LUA_TSTRING) {
+        int p = policy_index(lua_tostring(L, -1));
+        f16d_envelope env;
+        f16d_sim_get_envelope(s->sim, &env);
+        if (p >= 0) {
+            env.policy = (f16d_envelope_policy)p;
+            f16d_sim_set_envelope(s->sim, &env);
+        }
+    }
+    lua_pop(L, 1);
+}
+
+static const char *const env_quantities[] = {"alpha_rad", "beta_rad", "airspeed_mps",
+                                             "altitude_m"};
+
+static void set_num(lua_State *L, const char *k, double v);
+
+/* sim:get_envelope() -> {policy=, limits..., violations={quantity...}} */
+static int m_get_envelope(lua_State *L)
+{
+    l_sim *s = check_plant(L, 1);
+    f16d_envelope env;
+    f16d_sim_get_envelope(s->sim, &env);
+    lua_createtable(L, 0, 7);
+    lua_pushstring(L, env_policies[(int)env.policy % 3]);
+    lua_setfield(L, -2, "policy");
+    set_num(L, "alpha_min_rad", env.alpha_min_rad);
+    set_num(L, "alpha_max_rad", env.alpha_max_rad);
+    set_num(L, "beta_max_rad", env.beta_max_rad);
+    set_num(L, "airspeed_min_mps", env.airspeed_min_mps);
+    set_num(L, "altitude_min_m", env.altitude_min_m);
+    unsigned v = f16d_sim_envelope_violations(s->sim);
+    lua_newtable(L);
+    for (int i = 0, n = 0; i < 4; i++)
+        if (v & (1u << i)) {
+            lua_pushstring(L, env_quantities[i]);
+            lua_rawseti(L, -2, ++n);
+        }
+    lua_setfield(L, -2, "violations");
+    return 1;
+}
+
+/* sim:set_envelope{...}: fields not given keep their value. */
+static int m_set_envelope(lua_State *L)
+{
+    l_sim *s = check_plant(L, 1);
+    luaL_checkany(L, 2);
+    lua_settop(L, 2);
+    apply_envelope(L, s, 2, "set_envelope");
+    return 0;
+}
+
+/* sim:warnings() -> the envelope warnings so far, one line each. */
+static int m_warnings(lua_State *L)
+{
+    l_sim *s = l_sim_check(L, 1);
+    lua_createtable(L, (int)s->n_warnings, 0);
+    for (size_t i = 0; i < s->n_warnings; i++) {
+        lua_pushstring(L, s->warnings[i]);
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 1;
+}
+
 static void push_new_userdata(lua_State *L)
 {
     l_sim *s = (l_sim *)lua_newuserdatauv(L, sizeof(l_sim), 2);
@@ -190,7 +386,7 @@ static void push_new_userdata(lua_State *L)
 }
 
 /* f16damage.sim{aircraft=nil|path, dt=, integrator=, controls=, physics=,
- * reference_geometry=, constant_airspeed=, xcg=} */
+ * reference_geometry=, constant_airspeed=, xcg=, envelope={policy=, ...}} */
 static int l_sim_new(lua_State *L)
 {
     f16d_sim_config cfg;
@@ -241,7 +437,16 @@ static int l_sim_new(lua_State *L)
         return luaL_error(L, "sim: %s", f16d_strerror(st));
     s->damage = f16d_sim_damage(s->sim);
     s->closed = 0;
+    if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_WARN) == LUA_TLIGHTUSERDATA)
+        s->warn_sink = (l_warn_sink *)lua_touserdata(L, -1);
+    lua_pop(L, 1);
+    f16d_sim_set_warning_callback(s->sim, on_warning, s);
     l_props_init(L, s);
+    if (lua_getfield(L, 1, "envelope") != LUA_TNIL)
+        apply_envelope(L, s, -1, "sim");
+    else
+        override_policy(L, s);
+    lua_pop(L, 1);
     return 1;
 }
 
@@ -280,6 +485,12 @@ static void release(lua_State *L, l_sim *s)
     free(s->props);
     s->props = NULL;
     s->n_props = 0;
+    free(s->sec_names);
+    s->sec_names = NULL;
+    s->n_sec = 0;
+    for (size_t i = 0; i < s->n_warnings; i++)
+        free(s->warnings[i]);
+    s->n_warnings = 0;
 }
 
 static int m_gc(lua_State *L)
@@ -309,9 +520,7 @@ static void set_num(lua_State *L, const char *k, double v)
     lua_setfield(L, -2, k);
 }
 
-#define STATE_FIELDS(X) X(airspeed_mps) X(alpha_rad) X(beta_rad) X(phi_rad) X(theta_rad) \
-    X(psi_rad) X(p_rps) X(q_rps) X(r_rps) X(north_m) X(east_m) X(altitude_m) X(power_pct) \
-    X(stab_left_rad) X(stab_right_rad) X(aileron_rad) X(rudder_rad)
+#define STATE_FIELDS L_STATE_FIELDS
 #define CTRL_FIELDS(X) X(throttle) X(stab_left_rad) X(stab_right_rad) X(aileron_rad) X(rudder_rad)
 
 static void push_state(lua_State *L, const f16d_state *st)
@@ -565,6 +774,9 @@ int l_sim_register(lua_State *L)
                                        {"set_controls", m_set_controls},
                                        {"reset", m_reset},   {"step", m_step},
                                        {"config", m_config}, {"close", m_close},
+                                       {"set_envelope", m_set_envelope},
+                                       {"get_envelope", m_get_envelope},
+                                       {"warnings", m_warnings},
                                        {NULL, NULL}};
     luaL_newmetatable(L, L_SIM_MT);
     luaL_setfuncs(L, meta, 0);

@@ -109,6 +109,16 @@ static int l_context(lua_State *L)
     return 1;
 }
 
+/* f16damage._where(fn) -> "file:line" where fn is defined (the runner's
+ * messages about what a user function returned name it; no debug library
+ * in the sandbox). */
+static int l_where(lua_State *L)
+{
+    luaL_checktype(L, 1, LUA_TFUNCTION);
+    l_push_where(L, 1);
+    return 1;
+}
+
 /* f16damage._set_healthy(on): the healthy comparison run ignores damage. */
 static int l_set_healthy(lua_State *L)
 {
@@ -128,6 +138,7 @@ int luaopen_f16damage(lua_State *L)
 {
     static const luaL_Reg fns[] = {{"param", l_param},       {"seed", l_seed},
                                    {"_context", l_context},  {"_set_healthy", l_set_healthy},
+                                   {"_where", l_where},
                                    {"strerror", l_strerror}, {NULL, NULL}};
     l_props_register(L);
     lua_createtable(L, 0, 16);

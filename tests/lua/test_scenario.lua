@@ -21,20 +21,41 @@ local scn = f16.scenario {
     X.summary("one event at 10 s", function(sum) return #sum.events == 1 and math.abs(sum.events[1].fired_at - 10) < 1e-9 end),
     X.bit_identical_until("healthy until the strike", 10),
     X.at("this one fails", 12, { "velocities/p-rad_sec", "abs<", 1e-9 }),
-    X.at("unrecorded path fails cleanly", 1, function(s) return s["forces/fbx-N"] > 0 end),
+    X.always("always fails at the strike", { "velocities/p-rad_sec", "abs<", 1e-9 }),
+    X.eventually("never", { "velocities/p-rad_sec", ">", 100 }, 0, 1),
   },
 }
 local res = f16.run_scenario(scn)
-H.eq(#res, 9, "nine results")
+H.eq(#res, 10, "ten results")
 for i = 1, 7 do H.ok(res[i].passed, res[i].name .. ": " .. res[i].message) end
 H.ok(not res[8].passed, "failing expectation reported")
 H.ok(res[8].message:find("want abs<", 1, true), res[8].message)
-H.ok(not res[9].passed and res[9].message:find("not recorded", 1, true), res[9].message)
+-- the message of a {path, op, value} predicate is built only for the row reported
+H.ok(not res[9].passed and res[9].message:find("^fails at t=10%.%d+ s: velocities/p%-rad_sec = .* %(want abs< 1e%-09%)$"), res[9].message)
+H.ok(not res[10].passed and res[10].message:find("^never held; last: velocities/p%-rad_sec = .* %(want > 100%)$"), res[10].message)
+
+-- A check that raises is a fault of the scenario, not a failed expectation:
+-- the run raises (the CLI exits 3), naming the expectation and the error.
+local unrecorded = f16.scenario {
+  name = "unrecorded", until_s = 0.1,
+  setup = function() local sim = f16.sim {} sim:trim { altitude_m = 3000, airspeed_mps = 150 } return sim end,
+  expect = { X.at("unrecorded path", 0, function(s) return s["forces/fbx-N"] > 0 end) },
+}
+local err = H.raises(f16.run_scenario, "expectation 'unrecorded path' raised an error: ", unrecorded)
+H.ok(err:find("is not recorded", 1, true), err)
+local boom = f16.scenario {
+  name = "boom", until_s = 0.1,
+  setup = function() local sim = f16.sim {} sim:trim { altitude_m = 3000, airspeed_mps = 150 } return sim end,
+  expect = { { name = "boom", check = function() error("check exploded") end } },
+}
+err = H.raises(f16.run_scenario, "check exploded", boom)
+H.ok(err:find("test_scenario.lua:%d+: check exploded"), err)
 
 H.raises(f16.scenario, "'setup'", { name = "x" })
 H.raises(f16.scenario, "unknown field 'expekt'", { name = "x", setup = print, expekt = {} })
 H.raises(f16.scenario, "expect[1] is not an expectation", { name = "x", setup = print, expect = { 5 } })
 H.raises(X.at, "predicate must be a function", "n", 1, { "p", "<<", 1 })
 local bad = f16.scenario { name = "bad setup", setup = function() return 1 end }
-H.raises(f16.run_scenario, "setup must return a sim", bad)
+err = H.raises(f16.run_scenario, "scenario 'bad setup': setup must return a sim", bad)
+H.ok(err:find("test_scenario.lua:%d+: scenario 'bad setup'"), err)
 print("test_scenario ok")
