@@ -5,7 +5,8 @@
  * SVG plot and prints a short summary (events, final state, extremes,
  * expectations, wall time, real-time factor). Ctrl-C interrupts the run at
  * the next step boundary; the engine leaves "*.incomplete" files, never a
- * complete-looking one, and we say where the run stopped.
+ * complete-looking one, and we say where the run stopped (the engine's
+ * "interrupted at t = X s"). Envelope warnings are printed to stderr.
  * `f16damage` alone runs scenarios/default.lua the same way.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -57,21 +58,19 @@ static char *join(const char *dir, const char *stem, const char *ext)
     return p;
 }
 
-/* Last time value of a (possibly incomplete) CSV log, for "stopped at". */
-static int last_logged_time(const char *path, double *t)
+/* The engine's "interrupted at t = X s" (or "interrupted") from its
+ * message, without the limits and the traceback that follow. */
+static void interrupt_where(const char *msg, char *buf, size_t n)
 {
-    FILE *fp = fopen(path, "r");
-    if (!fp)
-        return -1;
-    char line[4096], last[4096] = "";
-    int rows = 0;
-    while (fgets(line, sizeof line, fp))
-        if (rows++ > 0)
-            memcpy(last, line, sizeof last);
-    fclose(fp);
-    char *end;
-    *t = strtod(last, &end);
-    return end == last ? -1 : 0;
+    const char *p = msg ? strstr(msg, "interrupted") : NULL;
+    if (!p) {
+        snprintf(buf, n, "interrupted");
+        return;
+    }
+    size_t k = strcspn(p, "(\n");
+    while (k > 0 && p[k - 1] == ' ')
+        k--;
+    snprintf(buf, n, "%.*s", (int)k, p);
 }
 
 typedef struct run_args {
@@ -80,7 +79,17 @@ typedef struct run_args {
     uint64_t seed;
     int seed_given, quiet, no_plot;
     cli_list sets;
+    double instructions, memory_mb;
+    int instr_seen, mem_seen;
+    const char *envelope;
+    const char *path; /* the scenario being run, for messages */
 } run_args;
+
+/* Envelope warnings, one line each on stderr (not under --quiet). */
+static void print_warning(void *user, const char *msg)
+{
+    fprintf(stderr, "f16damage run: %s: warning: %s\n", ((const run_args *)user)->path, msg);
+}
 
 static int run_file(const char *cmdname, const char *path, run_args *a)
 {
@@ -116,8 +125,26 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
     /* Old outputs must not survive a failed run looking complete. */
     unlink(svg);
 
-    scen_options opt = {a->seed, a->seed_given, a->dt_s, a->until_s, &a->sets,
-                        csv, json, 1};
+    scen_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.seed = a->seed;
+    opt.seed_given = a->seed_given;
+    opt.dt_s = a->dt_s;
+    opt.until_s = a->until_s;
+    opt.sets = &a->sets;
+    opt.csv_path = csv;
+    opt.json_path = json;
+    opt.evaluate = 1;
+    if (scen_limits_from_args(cmdname, a->instructions, a->instr_seen, a->memory_mb,
+                              a->mem_seen, a->envelope, &opt) != 0) {
+        rc = CLI_USAGE;
+        goto out;
+    }
+    a->path = path;
+    if (!a->quiet) {
+        opt.warn = print_warning;
+        opt.warn_user = a;
+    }
     scen_install_sigint();
     double t0 = now_s();
     scen_outcome res;
@@ -129,14 +156,9 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
     case SCEN_OK:
         break;
     case SCEN_INTERRUPTED: {
-        char inc[1100];
-        double t;
-        snprintf(inc, sizeof inc, "%s.incomplete", csv);
-        if (last_logged_time(inc, &t) == 0 || last_logged_time(csv, &t) == 0)
-            cli_error(cmdname, "%s: interrupted; stopped at t = %.4g s (last logged step); "
-                      "outputs left as *.incomplete", path, t);
-        else
-            cli_error(cmdname, "%s: interrupted before the first logged step", path);
+        char where[128];
+        interrupt_where(res.error, where, sizeof where);
+        cli_error(cmdname, "%s: %s; outputs left as *.incomplete", path, where);
         rc = CLI_FAULT;
         break;
     }
@@ -237,6 +259,14 @@ static int run_main(int argc, char **argv, int default_scenario)
         {"--set", CLI_OPT_LIST, "NAME=VALUE", "scenario parameter (repeatable)", &a.sets, NULL},
         {"--quiet", CLI_OPT_FLAG, NULL, "print only errors", &a.quiet, NULL},
         {"--no-plot", CLI_OPT_FLAG, NULL, "do not write the SVG plot", &a.no_plot, NULL},
+        {"--envelope", CLI_OPT_STRING, "POLICY",
+         "validity envelope: warn (once per quantity), stop or ignore; overrides the scenario",
+         &a.envelope, NULL},
+        {"--instructions", CLI_OPT_NUMBER, "N",
+         "Lua instruction budget, e.g. 1e8 (default 2e10; 0 = unlimited)", &a.instructions,
+         &a.instr_seen},
+        {"--memory-mb", CLI_OPT_NUMBER, "N", "Lua memory limit in MiB (default 256; 0 = unlimited)",
+         &a.memory_mb, &a.mem_seen},
         {NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
         "run", "FILE.lua [options]",
@@ -244,8 +274,12 @@ static int run_main(int argc, char **argv, int default_scenario)
         "expectations, wall time, real-time factor) and writes NAME.csv (time history),\n"
         "NAME.json (summary) and NAME.svg (plot) into the output folder.",
         "Outputs are written atomically; Ctrl-C stops at the next step boundary, leaves\n"
-        "*.incomplete files and prints the time reached. Exit status: 0 ok, 1 an\n"
-        "expectation failed, 2 bad usage or the file cannot be loaded, 3 runtime error.\n",
+        "*.incomplete files and prints the time reached. A run that stops (divergence,\n"
+        "envelope policy stop, a script error, a blown budget) leaves NAME.json.incomplete\n"
+        "with the error, the time, the quantity and the last finite state. Envelope\n"
+        "warnings go to stderr and into the summary's \"warnings\". Exit status: 0 ok,\n"
+        "1 an expectation failed, 2 bad usage or the file cannot be loaded, 3 runtime\n"
+        "error (a raising expectation check included).\n",
         opts, default_scenario ? 0 : 1, 1};
     char **pos = NULL;
     size_t npos = 0;

@@ -5,9 +5,12 @@
 #define _POSIX_C_SOURCE 200809L
 #include "cli/scenario_adapter.h"
 
+#include <math.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "cli/cli.h"
 
 f16d_lua *volatile scen_current_engine = NULL;
 static volatile sig_atomic_t got_sigint = 0;
@@ -77,6 +80,39 @@ static scen_kind classify(f16d_status st, const char *msg)
     return SCEN_RUNTIME_ERROR;
 }
 
+int scen_limits_from_args(const char *cmdname, double instructions, int instr_seen,
+                          double memory_mb, int mem_seen, const char *envelope,
+                          scen_options *opt)
+{
+    if (instr_seen) {
+        if (!(instructions >= 0) || instructions > 9e18 || instructions != floor(instructions)) {
+            cli_error(cmdname, "--instructions %g: expected a whole number >= 0 (0 = unlimited)",
+                      instructions);
+            return -1;
+        }
+        opt->instruction_limit = (uint64_t)instructions;
+        opt->instructions_given = 1;
+    }
+    if (mem_seen) {
+        if (!(memory_mb >= 0) || memory_mb > 1e9) {
+            cli_error(cmdname, "--memory-mb %g: expected a number of MiB >= 0 (0 = unlimited)",
+                      memory_mb);
+            return -1;
+        }
+        opt->memory_limit_bytes = (size_t)(memory_mb * 1048576.0);
+        if (memory_mb > 0 && opt->memory_limit_bytes < ((size_t)1 << 20))
+            opt->memory_limit_bytes = (size_t)1 << 20; /* below 1 MiB the library cannot load */
+        opt->memory_given = 1;
+    }
+    if (envelope && strcmp(envelope, "warn") != 0 && strcmp(envelope, "stop") != 0 &&
+        strcmp(envelope, "ignore") != 0) {
+        cli_error(cmdname, "--envelope '%s': expected warn, stop or ignore", envelope);
+        return -1;
+    }
+    opt->envelope_policy = envelope;
+    return 0;
+}
+
 static void fail(scen_outcome *out, scen_kind kind, const char *msg)
 {
     out->kind = kind;
@@ -92,6 +128,10 @@ void scen_run_file(const char *path, const scen_options *opt, scen_outcome *out)
     f16d_lua_config_default(&cfg);
     if (opt->seed_given)
         cfg.seed = opt->seed;
+    if (opt->instructions_given)
+        cfg.instruction_limit = opt->instruction_limit;
+    if (opt->memory_given)
+        cfg.memory_limit_bytes = opt->memory_limit_bytes;
     f16d_lua *eng = NULL;
     f16d_status st = f16d_lua_new(&eng, &cfg);
     if (st != F16D_OK) {
@@ -109,11 +149,13 @@ void scen_run_file(const char *path, const scen_options *opt, scen_outcome *out)
     if ((opt->seed_given && f16d_lua_set_seed(eng, opt->seed) != F16D_OK) ||
         (opt->dt_s > 0 && f16d_lua_set_dt(eng, opt->dt_s) != F16D_OK) ||
         (opt->until_s > 0 && f16d_lua_set_until(eng, opt->until_s) != F16D_OK) ||
-        f16d_lua_set_outputs(eng, opt->csv_path, opt->json_path) != F16D_OK) {
+        f16d_lua_set_outputs(eng, opt->csv_path, opt->json_path) != F16D_OK ||
+        f16d_lua_set_envelope_policy(eng, opt->envelope_policy) != F16D_OK) {
         fail(out, SCEN_BAD_OPTION, f16d_lua_errmsg(eng));
         f16d_lua_free(eng);
         return;
     }
+    f16d_lua_set_warning_callback(eng, opt->warn, opt->warn_user);
     scen_current_engine = eng;
     st = f16d_lua_load_file(eng, path);
     if (st != F16D_OK) {

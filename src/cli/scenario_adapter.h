@@ -22,7 +22,22 @@ typedef struct scen_options {
     const char *csv_path;    /* NULL = no CSV log */
     const char *json_path;   /* NULL = no JSON summary */
     int evaluate;            /* evaluate the expectations */
+    /* budgets: the engine's defaults unless given (0 = unlimited) */
+    uint64_t instruction_limit;
+    int instructions_given;
+    size_t memory_limit_bytes;
+    int memory_given;
+    const char *envelope_policy;  /* "warn"/"stop"/"ignore" over the scenario's, or NULL */
+    f16d_warning_callback warn;   /* envelope warnings, one line each, or NULL */
+    void *warn_user;
 } scen_options;
+
+/* --instructions N and --memory-mb N (as parsed, seen flags) into opt;
+ * --envelope POLICY checked. Returns 0, or prints the error for cmdname
+ * and returns -1. */
+int scen_limits_from_args(const char *cmdname, double instructions, int instr_seen,
+                          double memory_mb, int mem_seen, const char *envelope,
+                          scen_options *opt);
 
 typedef enum scen_kind {
     SCEN_OK = 0,        /* ran to the end (expectations may have failed) */

@@ -23,6 +23,7 @@
 
 #include "cli/cli.h"
 #include "cli/options.h"
+#include "cli/scenario_adapter.h"
 #include "cli/suite_run.h"
 
 #define SEED_MASK ((UINT64_C(1) << 53) - 1) /* exact in JSON and Lua numbers */
@@ -148,7 +149,9 @@ int cli_test(int argc, char **argv)
     uint64_t jobs = 0, seed = 1, repeat = 1;
     double timeout = 300.0;
     const char *junit = NULL, *json = NULL, *shard = NULL, *filter = NULL;
-    int tap = 0, jobs_seen = 0, list_only = 0;
+    int tap = 0, jobs_seen = 0, list_only = 0, instr_seen = 0, mem_seen = 0;
+    double instructions = 0, memory_mb = 0;
+    const char *envelope = NULL;
     const cli_opt opts[] = {
         {"--jobs", CLI_OPT_UINT, "N", "worker processes (default: number of cores)", &jobs,
          &jobs_seen},
@@ -166,6 +169,14 @@ int cli_test(int argc, char **argv)
         {"--filter", CLI_OPT_STRING, "PATTERN",
          "only paths matching a glob, or containing the text", &filter, NULL},
         {"--list", CLI_OPT_FLAG, NULL, "print this shard's cases and exit", &list_only, NULL},
+        {"--envelope", CLI_OPT_STRING, "POLICY",
+         "validity envelope of every scenario: warn, stop or ignore", &envelope, NULL},
+        {"--instructions", CLI_OPT_NUMBER, "N",
+         "Lua instruction budget per scenario (default 2e10; 0 = unlimited)", &instructions,
+         &instr_seen},
+        {"--memory-mb", CLI_OPT_NUMBER, "N",
+         "Lua memory limit per scenario in MiB (default 256; 0 = unlimited)", &memory_mb,
+         &mem_seen},
         {NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
         "test", "PATH... [options]",
@@ -193,6 +204,18 @@ int cli_test(int argc, char **argv)
     plan.seed = seed;
     plan.repeat = (unsigned)repeat;
     plan.shard_k = plan.shard_n = 1;
+    scen_options lim;
+    memset(&lim, 0, sizeof lim);
+    if (scen_limits_from_args("test", instructions, instr_seen, memory_mb, mem_seen, envelope,
+                              &lim) != 0) {
+        free(pos);
+        return CLI_USAGE;
+    }
+    plan.instruction_limit = lim.instruction_limit;
+    plan.instructions_given = lim.instructions_given;
+    plan.memory_limit_bytes = lim.memory_limit_bytes;
+    plan.memory_given = lim.memory_given;
+    plan.envelope_policy = lim.envelope_policy;
     if (jobs_seen && (jobs < 1 || jobs > 1024)) {
         cli_error("test", "--jobs %llu: expected 1..1024", (unsigned long long)jobs);
         free(pos);

@@ -95,6 +95,8 @@ static void write_all(int fd, const char *p, size_t n)
     }
 }
 
+static const suite_plan *g_plan; /* the plan being executed (budgets for the workers) */
+
 static void child_main(const char *path, uint64_t seed, int res_fd)
 {
     /* Fault injection for the runner's own tests (docs/cli.md). */
@@ -106,6 +108,13 @@ static void child_main(const char *path, uint64_t seed, int res_fd)
     opt.seed = seed;
     opt.seed_given = 1;
     opt.evaluate = 1;
+    if (g_plan) {
+        opt.instruction_limit = g_plan->instruction_limit;
+        opt.instructions_given = g_plan->instructions_given;
+        opt.memory_limit_bytes = g_plan->memory_limit_bytes;
+        opt.memory_given = g_plan->memory_given;
+        opt.envelope_policy = g_plan->envelope_policy;
+    }
     scen_outcome out;
     scen_run_file(path, &opt, &out);
     cJSON *o = cJSON_CreateObject();
@@ -277,6 +286,7 @@ static void print_problem_summary(const suite_report *r)
 /* -------------------------------------------------------- scheduler */
 int suite_execute(const suite_plan *plan)
 {
+    g_plan = plan;
     suite_report rep;
     memset(&rep, 0, sizeof rep);
     rep.seed = plan->seed;

@@ -19,6 +19,12 @@ typedef struct suite_plan {
     unsigned shard_k, shard_n;
     const char *junit_path, *json_path;
     int tap, list_only;
+    /* engine budgets and envelope policy of every case (scenario_adapter.h) */
+    uint64_t instruction_limit;
+    int instructions_given;
+    size_t memory_limit_bytes;
+    int memory_given;
+    const char *envelope_policy;
 } suite_plan;
 
 /* Runs the plan; returns the exit code. */

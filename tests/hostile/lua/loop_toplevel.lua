@@ -1,4 +1,4 @@
--- An endless loop; run through 'f16damage test --timeout' (the CLI has no
--- option to lower the engine's 2e10-instruction budget).
+-- An endless loop: stopped by the instruction budget ('f16damage run
+-- --instructions') or by the suite runner's per-file timeout.
 local n = 0
 while true do n = n + 1 end
