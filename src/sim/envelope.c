@@ -89,11 +89,11 @@ static int describe(const f16d_envelope *e, const double *x, unsigned bit, doubl
 {
     switch (bit) {
     case F16D_ENV_ALPHA:
-        return snprintf(buf, len, "t = %.4g s: alpha %.2f deg left the model's %.0f..%.0f deg",
+        return snprintf(buf, len, "t = %.4g s: alpha %.2f deg left the model's %.3g..%.3g deg",
                         t, x[X_ALPHA] * F16D_DEG_PER_RAD, e->alpha_min_rad * F16D_DEG_PER_RAD,
                         e->alpha_max_rad * F16D_DEG_PER_RAD);
     case F16D_ENV_BETA:
-        return snprintf(buf, len, "t = %.4g s: beta %.2f deg beyond +-%.0f deg", t,
+        return snprintf(buf, len, "t = %.4g s: beta %.2f deg beyond +-%.3g deg", t,
                         x[X_BETA] * F16D_DEG_PER_RAD, e->beta_max_rad * F16D_DEG_PER_RAD);
     case F16D_ENV_AIRSPEED:
         return snprintf(buf, len, "t = %.4g s: airspeed %.2f m/s below the %.1f m/s floor", t,
