@@ -279,7 +279,8 @@ static f16d_status derive_balance(f16d_aircraft *ac, size_t bi, const char *src,
         return F16D_E_PARSE;
     }
     for (k = 0; k < 3; k++)
-        b->r[k] = -(mr[SIDE_CENTER][k] + (mr[SIDE_LEFT][k] + mr[SIDE_RIGHT][k])) / mb;
+        /* "+ 0.0" keeps an exactly cancelled sum at +0, not -0 */
+        b->r[k] = -(mr[SIDE_CENTER][k] + (mr[SIDE_LEFT][k] + mr[SIDE_RIGHT][k])) / mb + 0.0;
     /* The other sections' tensor about the origin (r_cg forced to 0 by the
      * zero-mass balance placeholder and dr = -r_cg). */
     f16d_mass_sums_eval(ac, zero, 0.0, z3, z6, &others);
