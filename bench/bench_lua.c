@@ -20,35 +20,6 @@
 extern bench_stat g_c_rk4_healthy; /* bench_core.c: 2a */
 
 #ifdef BENCH_NO_LUA
-/* 3i: the same on_step controller in an engine with the instruction budget
- * off (instruction_limit = 0). Lua 5.4's count hook traps every VM
- * instruction, which roughly doubles the cost of interpreted code; scripts
- * a user trusts can run without it (f16damage run --instructions 0). */
-static void budget_off_rows(const bench_opts *o, const bench_stat *st_none)
-{
-    f16d_lua_config cfg;
-    lua_ctx c = {NULL, 0};
-    bench_stat st;
-    f16d_lua_config_default(&cfg);
-    cfg.instruction_limit = 0;
-    if (!st_none || f16d_lua_new(&c.eng, &cfg) != F16D_OK ||
-        run_chunk(c.eng, SETUP, "=bench_setup") != 0 ||
-        run_chunk(c.eng, CASE_ON_STEP, "=bench_case") != 0 ||
-        bench_measure(o, lua_batch, &c, o->smoke ? 2000u : 1000u, TARGET_MS, &st) != 0) {
-        bench_row_na("3i", "on_step extra per step, instruction budget off", "not measured",
-                     "");
-        f16d_lua_free(c.eng);
-        return;
-    }
-    f16d_lua_free(c.eng);
-    char buf[96];
-    double extra = (st.ratio - st_none->ratio) * bench_fma_ns();
-    snprintf(buf, sizeof buf, "%.3f µs (times: %.3f µs)", extra / 1e3,
-             (st.median_ns - st_none->median_ns) / 1e3);
-    bench_row_value("3i", "on_step extra per step, instruction budget off (3b' - 3a)", buf,
-                    "<= 0.5 µs", o->smoke ? BV_NONE : (extra <= 500.0 ? BV_PASS : BV_MISS));
-}
-
 int bench_lua(const bench_opts *o)
 {
     static const char *const ids[] = {"3a", "3b", "3c", "3d", "3e", "3f", "3g", "3h"};
