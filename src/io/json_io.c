@@ -5,6 +5,8 @@
  */
 #include "io/json_io.h"
 
+#include "io/atomic_file.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -113,28 +115,22 @@ f16d_status f16d_json_read_file(const char *path, size_t max_bytes, char **text_
 
 f16d_status f16d_json_write_file(const char *path, const char *text, char *err, size_t err_len)
 {
-    FILE *fp;
-    size_t n;
+    f16d_atomic_file af;
+    f16d_status st;
     if (path == NULL || text == NULL) {
         f16d_json_errf(err, err_len, "no file name given");
         return F16D_E_INVALID_ARG;
     }
-    fp = fopen(path, "wb");
-    if (fp == NULL) {
-        f16d_json_errf(err, err_len, "%s: cannot write: %s", path, strerror(errno));
+    /* atomic: a failed write never leaves a truncated file under `path` */
+    if ((st = f16d_atomic_open(&af, path, err, err_len)) != F16D_OK)
+        return st;
+    if (fputs(text, af.fp) == EOF || fputc('\n', af.fp) == EOF) {
+        int e = errno;
+        f16d_atomic_abort(&af);
+        f16d_json_errf(err, err_len, "%s: write failed: %s", path, strerror(e ? e : EIO));
         return F16D_E_IO;
     }
-    n = strlen(text);
-    if (fwrite(text, 1, n, fp) != n || fputc('\n', fp) == EOF) {
-        fclose(fp);
-        f16d_json_errf(err, err_len, "%s: write error", path);
-        return F16D_E_IO;
-    }
-    if (fclose(fp) != 0) {
-        f16d_json_errf(err, err_len, "%s: write error", path);
-        return F16D_E_IO;
-    }
-    return F16D_OK;
+    return f16d_atomic_commit(&af, err, err_len);
 }
 
 /* ------------------------------------------------------------- parsing */

@@ -83,6 +83,30 @@ static void round_trip_through_text_and_file(void **st)
     f16d_damage_free(b);
 }
 
+/* Saving is atomic: into a missing directory it fails naming the path and
+ * leaves nothing; over an existing file it replaces it whole. */
+static void save_is_atomic_and_reports_the_path(void **st)
+{
+    f16d_damage *d = new_damage();
+    const char *bad = F16D_BINARY_DIR "/no_such_dir_for_save/p.json";
+    const char *good = F16D_BINARY_DIR "/test_damage_json_save.json";
+    (void)st;
+    assert_int_equal(f16d_damage_load_preset(d, "BIRDSTRIKE_COMPOUND"), F16D_OK);
+    assert_int_equal(f16d_damage_save_profile(d, bad), F16D_E_IO);
+    assert_non_null(strstr(f16d_damage_errmsg(d), "no_such_dir_for_save"));
+    FILE *fp = fopen(good, "w");
+    assert_non_null(fp);
+    fputs("old contents", fp);
+    fclose(fp);
+    assert_int_equal(f16d_damage_save_profile(d, good), F16D_OK);
+    f16d_damage *e = new_damage();
+    assert_int_equal(f16d_damage_load_profile(e, good), F16D_OK);
+    assert_int_equal(f16d_damage_profile_count(e), f16d_damage_profile_count(d));
+    remove(good);
+    f16d_damage_free(e);
+    f16d_damage_free(d);
+}
+
 static void expect_profile_error(const char *json, f16d_status want, const char *a,
                                  const char *b)
 {
@@ -207,6 +231,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(parses_the_anchor_shape),
         cmocka_unit_test(round_trip_through_text_and_file),
+        cmocka_unit_test(save_is_atomic_and_reports_the_path),
         cmocka_unit_test(bad_profiles_keep_the_previous_one),
         cmocka_unit_test(snapshot_round_trip),
         cmocka_unit_test(bad_snapshot_leaves_state_untouched),
