@@ -277,7 +277,8 @@ F16D_API void f16d_damage_clear_profile(f16d_damage *damage);
 F16D_API f16d_status f16d_damage_load_profile(f16d_damage *damage, const char *path);
 F16D_API f16d_status f16d_damage_parse_profile(f16d_damage *damage, const char *json, size_t len,
                                                const char *source_name);
-F16D_API f16d_status f16d_damage_save_profile(const f16d_damage *damage, const char *path);
+/** Writes the profile JSON atomically; on failure the message names the path. */
+F16D_API f16d_status f16d_damage_save_profile(f16d_damage *damage, const char *path);
 /** The profile as a JSON text (caller frees with f16d_free). */
 F16D_API f16d_status f16d_damage_profile_json(const f16d_damage *damage, char **json_out);
 /** Replaces the profile with a named preset (see f16d_preset_name). */

@@ -297,16 +297,20 @@ F16D_API f16d_status f16d_damage_profile_json(const f16d_damage *damage, char **
     return F16D_OK;
 }
 
-F16D_API f16d_status f16d_damage_save_profile(const f16d_damage *damage, const char *path)
+F16D_API f16d_status f16d_damage_save_profile(f16d_damage *damage, const char *path)
 {
     char *text = NULL;
     char err[F16D_ERRMSG_MAX];
     f16d_status st;
-    if (damage == NULL || path == NULL)
+    if (damage == NULL)
         return F16D_E_INVALID_ARG;
+    if (path == NULL)
+        return f16d_dmg_fail(damage, F16D_E_INVALID_ARG, "save_profile: no file name given");
     if ((st = f16d_damage_profile_json(damage, &text)) != F16D_OK)
         return st;
     st = f16d_json_write_file(path, text, err, sizeof err);
     free(text);
-    return st;
+    if (st != F16D_OK)
+        return f16d_dmg_fail(damage, st, "save_profile: %s", err);
+    return F16D_OK;
 }
