@@ -487,6 +487,13 @@ F16D_API void f16d_sim_set_warning_callback(f16d_sim *sim, f16d_warning_callback
 F16D_API f16d_status f16d_sim_step(f16d_sim *sim, uint64_t n);
 /** Steps until time >= t_end_s (whole steps). */
 F16D_API f16d_status f16d_sim_run_until(f16d_sim *sim, double t_end_s);
+/** Observation vector for learning agents: the plant state (the 17 members
+ *  of f16d_state in their order, SI), then the loss fraction f_s of every
+ *  section in geometry order, then the thrust factor (0 on a hard failure).
+ *  n must be >= F16D_STATE_COUNT + section count + 1; *written (may be
+ *  NULL) receives the length. */
+F16D_API f16d_status f16d_sim_observation(f16d_sim *sim, double *obs, size_t n,
+                                          size_t *written);
 /** Outputs (forces, moments, coefficients) at the current state. */
 F16D_API f16d_status f16d_sim_outputs(f16d_sim *sim, f16d_outputs *out);
 

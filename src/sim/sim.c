@@ -608,6 +608,33 @@ f16d_status f16d_sim_derivatives(f16d_sim *sim, const f16d_state *state,
     return F16D_OK;
 }
 
+f16d_status f16d_sim_observation(f16d_sim *sim, double *obs, size_t n, size_t *written)
+{
+    if (!sim || !obs)
+        return F16D_E_INVALID_ARG;
+    const size_t n_damage = f16d_aircraft_section_count(f16d_damage_aircraft(sim->damage)) + 1;
+    if (n < F16D_STATE_COUNT + n_damage)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
+                             "observation: buffer of %zu doubles, %zu needed", n,
+                             F16D_STATE_COUNT + n_damage);
+    f16d_state s;
+    f16d_state_from_internal(sim->x, &s);
+    const double v[F16D_STATE_COUNT] = {
+        s.airspeed_mps, s.alpha_rad,  s.beta_rad,       s.phi_rad,        s.theta_rad,
+        s.psi_rad,      s.p_rps,      s.q_rps,          s.r_rps,          s.north_m,
+        s.east_m,       s.altitude_m, s.power_pct,      s.stab_left_rad,  s.stab_right_rad,
+        s.aileron_rad,  s.rudder_rad};
+    memcpy(obs, v, sizeof v);
+    size_t k = 0;
+    f16d_status st = f16d_damage_observation(sim->damage, obs + F16D_STATE_COUNT,
+                                             n - F16D_STATE_COUNT, &k);
+    if (st != F16D_OK)
+        return st;
+    if (written)
+        *written = F16D_STATE_COUNT + k;
+    return F16D_OK;
+}
+
 f16d_status f16d_sim_outputs(f16d_sim *sim, f16d_outputs *out)
 {
     CHECK_SIM(sim);

@@ -215,6 +215,33 @@ static void damaged_trim_should_solve_or_report(void **state)
     f16d_sim_free(sim);
 }
 
+/* Observation for learning agents: the state in f16d_state order, then f_s
+ * per section in geometry order, then the thrust factor. */
+static void observation_should_hold_state_losses_and_thrust(void **state)
+{
+    (void)state;
+    f16d_sim *sim = trimmed_sim(F16D_PHYSICS_SEED);
+    f16d_damage *dmg = f16d_sim_damage(sim);
+    assert_int_equal(f16d_damage_load_preset(dmg, "BIRDSTRIKE_COMPOUND"), F16D_OK);
+    assert_int_equal(f16d_sim_run_until(sim, 6.0), F16D_OK);
+    double obs[64];
+    size_t n = 0;
+    assert_int_equal(f16d_sim_observation(sim, obs, 64, &n), F16D_OK);
+    assert_int_equal((int)n, F16D_STATE_COUNT + 13 + 1);
+    f16d_state s;
+    state_of(sim, &s);
+    assert_true(obs[0] == s.airspeed_mps && obs[11] == s.altitude_m && obs[16] == s.rudder_rad);
+    size_t right_mid = 0;
+    assert_int_equal(f16d_aircraft_section_index(f16d_damage_aircraft(dmg), "right_mid",
+                                                 &right_mid),
+                     F16D_OK);
+    assert_true(obs[F16D_STATE_COUNT + right_mid] == 0.2); /* BIRDSTRIKE_COMPOUND */
+    assert_true(obs[n - 1] == 0.3);                         /* thrust factor */
+    assert_int_equal(f16d_sim_observation(sim, obs, 20, &n), F16D_E_INVALID_ARG);
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "31 needed"));
+    f16d_sim_free(sim);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -225,6 +252,7 @@ int main(void)
         cmocka_unit_test(flameout_should_decelerate),
         cmocka_unit_test(lost_rudder_should_stay_at_zero),
         cmocka_unit_test(damaged_trim_should_solve_or_report),
+        cmocka_unit_test(observation_should_hold_state_losses_and_thrust),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
