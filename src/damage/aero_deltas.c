@@ -73,8 +73,12 @@ F16D_API f16d_status f16d_damage_deltas(const f16d_damage *damage, double alpha_
                                         double beta_rad, f16d_aero_deltas *out)
 {
     const f16d_damage_effects *fx;
-    if (damage == NULL || out == NULL || !isfinite(alpha_rad) || !isfinite(beta_rad))
+    if (damage == NULL || out == NULL)
         return F16D_E_INVALID_ARG;
+    if (!isfinite(alpha_rad) || !isfinite(beta_rad))
+        return f16d_dmg_fail_const(damage, F16D_E_INVALID_ARG,
+                                   "deltas: alpha %g rad and beta %g rad must be finite", alpha_rad,
+                                   beta_rad);
     fx = &damage->fx;
     out->Cy = fx->Cy_alpha * alpha_rad;
     out->Cx = fx->Cx0;

@@ -129,6 +129,11 @@ struct f16d_damage {
 };
 
 /* state.c */
+f16d_status f16d_dmg_fail_const(const f16d_damage *d, f16d_status st, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
 f16d_status f16d_dmg_fail(f16d_damage *d, f16d_status st, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))

@@ -72,8 +72,12 @@ F16D_API size_t f16d_damage_profile_count(const f16d_damage *damage)
 F16D_API f16d_status f16d_damage_profile_event(const f16d_damage *damage, size_t i,
                                                f16d_event *out)
 {
-    if (damage == NULL || out == NULL || i >= damage->n_prof)
+    if (damage == NULL || out == NULL)
         return F16D_E_INVALID_ARG;
+    if (i >= damage->n_prof)
+        return f16d_dmg_fail_const(damage, F16D_E_INVALID_ARG,
+                                   "profile_event: index %zu, the profile has %zu events", i,
+                                   damage->n_prof);
     *out = damage->prof[i].ev;
     return F16D_OK;
 }
@@ -289,8 +293,12 @@ F16D_API size_t f16d_damage_log_count(const f16d_damage *damage)
 F16D_API f16d_status f16d_damage_log_entry(const f16d_damage *damage, size_t i,
                                            f16d_event_log_entry *out)
 {
-    if (damage == NULL || out == NULL || i >= damage->n_log)
+    if (damage == NULL || out == NULL)
         return F16D_E_INVALID_ARG;
+    if (i >= damage->n_log)
+        return f16d_dmg_fail_const(damage, F16D_E_INVALID_ARG,
+                                   "log_entry: index %zu, the log has %zu entries", i,
+                                   damage->n_log);
     *out = damage->log[i];
     return F16D_OK;
 }

@@ -6,6 +6,7 @@
  */
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,6 +20,21 @@ f16d_status f16d_dmg_fail(f16d_damage *d, f16d_status st, const char *fmt, ...)
         return st;
     va_start(ap, fmt);
     vsnprintf(d->errmsg, sizeof d->errmsg, fmt, ap);
+    va_end(ap);
+    return st;
+}
+
+/* The last-error message is a side channel, not part of the damage state:
+ * the read-only accessors (const handles, always allocated by
+ * f16d_damage_new, never const objects) record their failures too. */
+f16d_status f16d_dmg_fail_const(const f16d_damage *d, f16d_status st, const char *fmt, ...)
+{
+    va_list ap;
+    if (d == NULL)
+        return st;
+    f16d_damage *w = (f16d_damage *)(uintptr_t)d;
+    va_start(ap, fmt);
+    vsnprintf(w->errmsg, sizeof w->errmsg, fmt, ap);
     va_end(ap);
     return st;
 }
@@ -128,7 +144,8 @@ F16D_API f16d_status f16d_damage_section_loss(const f16d_damage *damage, const c
         return F16D_E_INVALID_ARG;
     i = f16d_section_index_of(&damage->ac, section);
     if (i < 0)
-        return F16D_E_UNKNOWN_NAME;
+        return f16d_dmg_fail_const(damage, F16D_E_UNKNOWN_NAME, "section_loss: unknown section '%s'",
+                                   section);
     *f_out = damage->f[i];
     return F16D_OK;
 }
@@ -150,8 +167,11 @@ F16D_API f16d_status f16d_damage_control_failure(const f16d_damage *damage, size
                                                  f16d_control_failure_info *out)
 {
     const f16d_ctl_entry *e;
-    if (damage == NULL || out == NULL || i >= damage->n_ctl)
+    if (damage == NULL || out == NULL)
         return F16D_E_INVALID_ARG;
+    if (i >= damage->n_ctl)
+        return f16d_dmg_fail_const(damage, F16D_E_INVALID_ARG,
+                                   "control_failure: index %zu, there are %zu", i, damage->n_ctl);
     e = &damage->ctl[i];
     memset(out, 0, sizeof *out);
     snprintf(out->surface, sizeof out->surface, "%s", f16d_surface_name(e->surface));
@@ -170,7 +190,8 @@ F16D_API f16d_status f16d_damage_observation(const f16d_damage *damage, double *
         return F16D_E_INVALID_ARG;
     need = damage->ac.n + 1;
     if (n < need)
-        return F16D_E_INVALID_ARG;
+        return f16d_dmg_fail_const(damage, F16D_E_INVALID_ARG,
+                                   "observation: buffer of %zu doubles, %zu needed", n, need);
     for (i = 0; i < damage->ac.n; i++)
         obs[i] = damage->f[i]; /* f_s in geometry order */
     /* The thrust factor the engine delivers (0 on a hard failure). */

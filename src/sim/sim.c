@@ -535,6 +535,10 @@ f16d_status f16d_sim_run_until(f16d_sim *sim, double t_end_s)
     /* whole steps; a tolerance of 1e-9 dt keeps 10.0 / 0.01 at 1000 steps */
     const double dt = sim->cfg.dt_s;
     double remaining = (t_end_s - f16d_sim_time(sim)) / dt;
+    if (remaining < -1e-9)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
+                             "run_until: end time %g s is before the current time %g s", t_end_s,
+                             f16d_sim_time(sim));
     if (remaining <= 1e-9)
         return F16D_OK;
     uint64_t n = (uint64_t)ceil(remaining - 1e-9);

@@ -212,6 +212,16 @@ static void bad_arguments_should_return_errors(void **state)
     assert_int_equal(f16d_sim_set_control_vector(sim, 0.5, u3, 3), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_sim_set_control_vector(sim, 0.5, NULL, 4), F16D_E_INVALID_ARG);
     assert_int_equal(f16d_sim_run_until(sim, (double)NAN), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_run_until(sim, -5.0), F16D_E_INVALID_ARG);
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "before the current time"));
+    /* messages of read-only damage accessors are fresh, not a previous error */
+    f16d_damage *dmg = f16d_sim_damage(sim);
+    f16d_aero_deltas dl;
+    assert_int_equal(f16d_damage_deltas(dmg, (double)NAN, 0.0, &dl), F16D_E_INVALID_ARG);
+    assert_non_null(strstr(f16d_damage_errmsg(dmg), "deltas"));
+    double fl;
+    assert_int_equal(f16d_damage_section_loss(dmg, "nope", &fl), F16D_E_UNKNOWN_NAME);
+    assert_non_null(strstr(f16d_damage_errmsg(dmg), "'nope'"));
     assert_int_equal(f16d_sim_derivatives(sim, NULL, &c, 1, &s, NULL), F16D_E_INVALID_ARG);
     /* finite but absurd: 1e300 m/s overflows the dynamic pressure */
     bad = s;
