@@ -520,7 +520,7 @@ typedef struct f16d_trim_result {
     f16d_controls controls;
     double residual;         /* norm of the weighted state-derivative residual */
     f16d_status status;      /* F16D_OK, ..._NO_CONVERGENCE or ..._TRIM_LIMIT */
-    char limit[64];          /* which limit was hit, or "" */
+    char limit[256];         /* which limit was hit, or why it did not converge, or "" */
     int iterations;
 } f16d_trim_result;
 

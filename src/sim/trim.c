@@ -280,12 +280,20 @@ static int check_limits(const trim_problem *tp, const double *u, double alpha, c
     return 0;
 }
 
-/* "; not under command: stab_left (jam at 0 rad), ..." for the surfaces a
- * failure holds, or "" (the usual reason a damaged trim cannot close). */
+/* "; no thrust (engine hard failure); not under command: stab_left (jam at
+ * 0 rad), ..." for a dead engine and the surfaces a failure holds, or ""
+ * (the usual reasons a damaged trim cannot close). */
 static void surfaces_not_commanded(const f16d_damage *dmg, char *buf, size_t len)
 {
     size_t used = 0, n = f16d_damage_control_failure_count(dmg);
     buf[0] = '\0';
+    f16d_engine_state eng;
+    if (f16d_damage_engine(dmg, &eng) == F16D_OK && (eng.hard_failure || eng.thrust_factor == 0.0)) {
+        int w = snprintf(buf, len, "; no thrust (engine %s)",
+                         eng.hard_failure ? "hard failure" : "thrust factor 0");
+        used = w > 0 ? (size_t)w : 0;
+    }
+    int listed = 0;
     for (size_t i = 0; i < n && used + 1 < len; i++) {
         f16d_control_failure_info cf;
         if (f16d_damage_control_failure(dmg, i, &cf) != F16D_OK || cf.is_custom)
@@ -303,7 +311,7 @@ static void surfaces_not_commanded(const f16d_damage *dmg, char *buf, size_t len
         if (!mode)
             continue;
         int w = snprintf(buf + used, len - used, "%s%s (%s)",
-                         used == 0 ? "; not under command: " : ", ", cf.surface, mode);
+                         listed++ == 0 ? "; not under command: " : ", ", cf.surface, mode);
         if (w < 0)
             break;
         used += (size_t)w;
@@ -376,11 +384,11 @@ f16d_status f16d_sim_trim(f16d_sim *sim, const f16d_trim_request *req, f16d_trim
     res->iterations = iterations;
     if (!(best_f < 1e-6)) {
         res->status = F16D_E_TRIM_NO_CONVERGENCE;
-        snprintf(res->limit, sizeof res->limit, "residual %.3g after %d iterations", best_f,
-                 iterations);
-        char stuck[256];
-        surfaces_not_commanded(sim->damage, stuck, sizeof stuck);
-        return f16d_sim_fail(sim, res->status, "trim did not converge: %s%s", res->limit, stuck);
+        char why[200];
+        surfaces_not_commanded(sim->damage, why, sizeof why);
+        snprintf(res->limit, sizeof res->limit, "residual %.3g after %d iterations%s", best_f,
+                 iterations, why);
+        return f16d_sim_fail(sim, res->status, "trim did not converge: %s", res->limit);
     }
     if (check_limits(&tp, u, x[X_ALPHA], res->limit, sizeof res->limit)) {
         res->status = F16D_E_TRIM_LIMIT;
