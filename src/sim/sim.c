@@ -117,14 +117,20 @@ f16d_status f16d_sim_refresh_plant(f16d_sim *sim)
     if (e->version == sim->effects_version)
         return F16D_OK;
     f16d_plant p;
-    f16d_status st = f16d_plant_apply_effects(&p, e, &sim->healthy, sim->cfg.reference_geometry,
-                                              sim->cfg.xcg, sim->cfg.constant_airspeed);
+    /* physics "consistent": the deltas carry the lost sections' loads, so the
+     * base coefficients keep the base geometry (scaling them by S/S_healthy
+     * as well would remove the lost lift twice; docs/physics.md) */
+    const int consistent = f16d_damage_physics(sim->damage) == F16D_PHYSICS_CONSISTENT;
+    const f16d_reference_geometry refgeom =
+        consistent ? F16D_REFGEOM_BASE : sim->cfg.reference_geometry;
+    f16d_status st = f16d_plant_apply_effects(&p, e, &sim->healthy, refgeom, sim->cfg.xcg,
+                                              sim->cfg.constant_airspeed);
     if (st != F16D_OK)
         return f16d_sim_fail(sim, st,
                              "damage leaves no physical aircraft (mass %.6g kg, inertia "
                              "singular or not positive)",
                              e->mass_kg);
-    if (f16d_damage_physics(sim->damage) == F16D_PHYSICS_CONSISTENT)
+    if (consistent)
         rescale_deltas(sim, &p);
     sim->plant = p;
     sim->effects_version = e->version;

@@ -103,34 +103,55 @@ static void plant_should_use_damaged_mass_properties(void **state)
     f16d_sim_free(sim);
 }
 
-static double roll_rate_after(f16d_physics physics, const char *preset, double t_end)
+/* Roll rate after the left-tip strike, sampled every step from 10 s to
+ * t_end: returns p(t_end) and the extremes of p in the window. */
+static double roll_rate_after(f16d_physics physics, const char *preset, double t_end, double *p_min,
+                              double *p_max)
 {
     f16d_sim *sim = trimmed_sim(physics);
     assert_int_equal(f16d_damage_load_preset(f16d_sim_damage(sim), preset), F16D_OK);
-    assert_int_equal(f16d_sim_run_until(sim, t_end), F16D_OK);
+    assert_int_equal(f16d_sim_run_until(sim, t_end < 10.0 ? t_end : 10.0), F16D_OK);
     f16d_state s;
     state_of(sim, &s);
+    double lo = s.p_rps, hi = s.p_rps;
+    while (f16d_sim_time(sim) < t_end - 1e-9) {
+        assert_int_equal(f16d_sim_step(sim, 1), F16D_OK);
+        state_of(sim, &s);
+        lo = fmin(lo, s.p_rps);
+        hi = fmax(hi, s.p_rps);
+    }
+    if (p_min)
+        *p_min = lo;
+    if (p_max)
+        *p_max = hi;
     f16d_sim_free(sim);
     return s.p_rps;
 }
 
 /* From trim at 3000 m, 150 m/s, controls held: a roll rate builds within
- * 3 s of the left-tip strike. Seed: the specification's dMx (positive for a
- * left loss) and the CG shift to the right both roll right: p > 0.
- * Consistent: the tip's lost lift rolls left, -q*dL*y = -5.5 kN m at trim
- * (alpha 3.54 deg, q 10.24 kPa), against the CG shift's +L*dy_cg =
- * +90.2 kN * 0.0468 m = +4.2 kN m (docs/physics.md): p < 0. */
+ * 3 s of the left-tip strike (docs/physics.md gives the moment balance).
+ * Seed: the specification's dMx (positive for a left loss) and the CG
+ * shift to the right both roll right: p > 0 and growing.
+ * Consistent: the tip's lost lift, q*Cla*alpha*A*y = 5.46 kN m, outweighs
+ * its lost weight, 981 N * 4.3 m = 4.22 kN m, so the aircraft first rolls
+ * left; the sideslip this builds then rolls it back (dihedral effect). */
 static void wing_strike_should_build_a_roll_rate_in_both_variants(void **state)
 {
     (void)state;
-    double p_seed = roll_rate_after(F16D_PHYSICS_SEED, "WING_STRIKE_LEFT_TIP", 13.0);
-    double p_cons = roll_rate_after(F16D_PHYSICS_CONSISTENT, "WING_STRIKE_LEFT_TIP", 13.0);
-    print_message("roll rate 3 s after WING_STRIKE_LEFT_TIP: seed %+.4f, consistent %+.4f rad/s\n",
-                  p_seed, p_cons);
-    assert_true(p_seed > 0.02);
-    assert_true(p_cons < -0.005);
+    double lo, hi;
+    double p_seed = roll_rate_after(F16D_PHYSICS_SEED, "WING_STRIKE_LEFT_TIP", 13.0, &lo, &hi);
+    print_message("seed: p(13 s) %+.4f rad/s, range [%+.4f, %+.4f]\n", p_seed, lo, hi);
+    assert_true(p_seed > 0.02 && lo >= -1e-9);
+    double p_early = roll_rate_after(F16D_PHYSICS_CONSISTENT, "WING_STRIKE_LEFT_TIP", 10.3, NULL,
+                                     NULL);
+    (void)roll_rate_after(F16D_PHYSICS_CONSISTENT, "WING_STRIKE_LEFT_TIP", 13.0, &lo, &hi);
+    print_message("consistent: p(10.3 s) %+.4f rad/s, range to 13 s [%+.4f, %+.4f]\n", p_early,
+                  lo, hi);
+    assert_true(p_early < -0.005);         /* rolls left first */
+    assert_true(fmax(-lo, hi) > 0.01);     /* a roll rate builds */
     /* and nothing before the strike */
-    assert_true(fabs(roll_rate_after(F16D_PHYSICS_SEED, "WING_STRIKE_LEFT_TIP", 9.99)) < 1e-6);
+    assert_true(fabs(roll_rate_after(F16D_PHYSICS_SEED, "WING_STRIKE_LEFT_TIP", 9.99, NULL, NULL)) <
+                1e-6);
 }
 
 /* ENGINE_FLAMEOUT (t = 5 s): thrust 0, the aircraft decelerates. */
