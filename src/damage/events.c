@@ -200,7 +200,7 @@ f16d_status f16d_event_apply(f16d_damage *d, const f16d_event *ev, char *change,
         double now = ev->section_loss.loss_fraction > before ? ev->section_loss.loss_fraction
                                                              : before; /* max(f_s, f_e) */
         d->f[i] = now;
-        snprintf(change, cap, "%s %.17g -> %.17g", d->ac.sec[i].name, before, now);
+        snprintf(change, cap, "%s %.15g -> %.15g", d->ac.sec[i].name, before, now);
         break;
     }
     case F16D_EVENT_CONTROL_FAILURE: {
@@ -211,11 +211,11 @@ f16d_status f16d_event_apply(f16d_damage *d, const f16d_event *ev, char *change,
             return st;
         switch (ev->control_failure.mode) {
         case F16D_FAILURE_JAM:
-            snprintf(change, cap, "%s %s -> jam at %.17g rad", f16d_surface_name(s), prev,
+            snprintf(change, cap, "%s %s -> jam at %.15g rad", f16d_surface_name(s), prev,
                      ev->control_failure.jam_position_rad);
             break;
         case F16D_FAILURE_EFFICIENCY_LOSS:
-            snprintf(change, cap, "%s %s -> efficiency_loss %.17g", f16d_surface_name(s), prev,
+            snprintf(change, cap, "%s %s -> efficiency_loss %.15g", f16d_surface_name(s), prev,
                      ev->control_failure.efficiency);
             break;
         default:
@@ -229,7 +229,7 @@ f16d_status f16d_event_apply(f16d_damage *d, const f16d_event *ev, char *change,
         f16d_engine_state before = d->engine;
         d->engine.thrust_factor = ev->engine_failure.thrust_factor;
         d->engine.hard_failure = ev->engine_failure.hard_failure != 0;
-        snprintf(change, cap, "engine thrust_factor %.17g -> %.17g, hard_failure %d -> %d",
+        snprintf(change, cap, "engine thrust_factor %.15g -> %.15g, hard_failure %d -> %d",
                  before.thrust_factor, d->engine.thrust_factor, before.hard_failure,
                  d->engine.hard_failure);
         break;

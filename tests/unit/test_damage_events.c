@@ -78,7 +78,7 @@ static void two_events_in_one_window_apply_in_insertion_order(void **st)
     assert_int_equal(f16d_damage_log_entry(d, 0, &le), F16D_OK);
     assert_string_equal(le.event.label, "first");
     assert_true(le.time_s == 1.25); /* logged at t_curr of the window */
-    assert_string_equal(le.change, "left_tip 0 -> 0.29999999999999999");
+    assert_string_equal(le.change, "left_tip 0 -> 0.3");
     assert_int_equal(f16d_damage_log_entry(d, 1, &le), F16D_OK);
     assert_string_equal(le.event.label, "second");
     /* the rudder: jam (inserted first) then replaced by efficiency 0.5 */
@@ -102,7 +102,7 @@ static void loss_fractions_never_decrease(void **st)
     assert_int_equal(f16d_damage_section_loss(d, "left_mid", &f), F16D_OK);
     assert_true(f == 0.6); /* max(0.6, 0.2) */
     assert_int_equal(f16d_damage_log_entry(d, 1, &le), F16D_OK);
-    assert_string_equal(le.change, "left_mid 0.59999999999999998 -> 0.59999999999999998");
+    assert_string_equal(le.change, "left_mid 0.6 -> 0.6");
     f16d_damage_free(d);
 }
 
