@@ -303,7 +303,10 @@ void bench_row_wall(const char *id, const char *what, double wall_s, double spre
         return;
     fmt_time(r->per_op, sizeof r->per_op, wall_s * 1e9);
     snprintf(r->rate, sizeof r->rate, "(wall)");
-    snprintf(r->spread, sizeof r->spread, "%.1f %% / %d", 100.0 * spread, runs);
+    /* "!" as for the in-process figures: whole-process wall times on a
+     * shared machine often do not settle within the run cap */
+    snprintf(r->spread, sizeof r->spread, "%.1f %% / %d%s", 100.0 * spread, runs,
+             spread >= BENCH_SPREAD_OK ? " !" : "");
     r->ratio_ns = wall_s * 1e9;
 }
 
