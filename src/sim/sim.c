@@ -313,6 +313,10 @@ static f16d_status check_state(f16d_sim *sim, const f16d_state *s)
         return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
                              "state field 'theta_rad' = %g is at the Euler singularity (+-90 deg)",
                              s->theta_rad);
+    if (s->power_pct < 0.0 || s->power_pct > 100.0)
+        return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
+                             "state field 'power_pct' %g outside the engine's 0..100 %%",
+                             s->power_pct);
     if (fabs(s->alpha_rad) >= 0.5 * F16D_PI || fabs(s->beta_rad) >= 0.5 * F16D_PI)
         return f16d_sim_fail(sim, F16D_E_INVALID_ARG,
                              "alpha %g rad / beta %g rad must be within +-90 deg", s->alpha_rad,

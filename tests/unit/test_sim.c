@@ -200,6 +200,10 @@ static void bad_arguments_should_return_errors(void **state)
     assert_int_equal(f16d_sim_set_state(sim, &bad), F16D_E_INVALID_ARG);
     assert_non_null(strstr(f16d_sim_errmsg(sim), "alpha_rad"));
     bad = s;
+    bad.power_pct = 500.0;
+    assert_int_equal(f16d_sim_set_state(sim, &bad), F16D_E_INVALID_ARG);
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "power_pct"));
+    bad = s;
     bad.airspeed_mps = -5.0;
     assert_int_equal(f16d_sim_set_state(sim, &bad), F16D_E_INVALID_ARG);
     f16d_controls c = {2.0, 0, 0, 0, 0};
