@@ -135,6 +135,28 @@ f16d_status f16d_json_write_file(const char *path, const char *text, char *err, 
 
 /* ------------------------------------------------------------- parsing */
 
+/* Depth of open brackets at byte offset off, outside strings. */
+static int nesting_at(const char *text, size_t off)
+{
+    int depth = 0, in_string = 0;
+    for (size_t i = 0; i < off; i++) {
+        char c = text[i];
+        if (in_string) {
+            if (c == '\\')
+                i++;
+            else if (c == '"')
+                in_string = 0;
+        } else if (c == '"') {
+            in_string = 1;
+        } else if (c == '[' || c == '{') {
+            depth++;
+        } else if (c == ']' || c == '}') {
+            depth--;
+        }
+    }
+    return depth;
+}
+
 /* Line and column (1-based) of byte offset off. */
 static void offset_position(const char *text, size_t off, unsigned *line, unsigned *col)
 {
@@ -329,7 +351,10 @@ f16d_status f16d_json_parse(const char *text, size_t len, const char *source, cJ
         for (i = off; i < len && k + 1 < sizeof near && text[i] != '\n' && text[i] != '\0'; i++)
             near[k++] = (text[i] >= 0x20 && text[i] < 0x7f) ? text[i] : '?'; /* printable only */
         near[k] = '\0';
-        if (k == 0)
+        if (nesting_at(text, off) >= CJSON_NESTING_LIMIT)
+            f16d_json_errf(err, err_len, "%s:%u:%u: JSON nested deeper than %d levels", src, line,
+                           col, CJSON_NESTING_LIMIT);
+        else if (k == 0)
             f16d_json_errf(err, err_len, "%s:%u:%u: JSON syntax error at end of input", src,
                            line, col);
         else
