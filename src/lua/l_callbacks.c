@@ -176,7 +176,9 @@ static int m_when(lua_State *L)
     if (!lua_isfunction(L, 3))
         l_event_check(L, 3, &tr.event);
     if (!lua_isnoneornil(L, 4)) {
+        static const char *const keys[] = {"persistent", "continuous", "delay", NULL};
         luaL_checktype(L, 4, LUA_TTABLE);
+        l_check_keys(L, 4, "when", "option", keys);
         lua_getfield(L, 4, "persistent");
         tr.persistent = lua_toboolean(L, -1);
         lua_getfield(L, 4, "continuous");
@@ -243,7 +245,7 @@ static int m_control_logic(lua_State *L)
     if (st != F16D_OK) {
         luaL_unref(L, LUA_REGISTRYINDEX, lg->fn_ref);
         free(lg);
-        return l_sim_raise(L, s, st, "control_logic");
+        return l_damage_raise(L, s, st, "control_logic");
     }
     s->logics[s->n_logics++] = lg;
     return 0;
@@ -261,7 +263,7 @@ static void fire(lua_State *L, int sim_idx, l_sim *s, size_t i, double t)
     } else {
         f16d_event ev = tr->event;
         ev.trigger_time_s = t;
-        l_sim_raise(L, s, f16d_damage_inject(s->damage, &ev), "when");
+        l_damage_raise(L, s, f16d_damage_inject(s->damage, &ev), "when");
     }
 }
 

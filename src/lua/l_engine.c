@@ -237,6 +237,22 @@ f16d_status f16d_lua_set_outputs(f16d_lua *e, const char *csv_path, const char *
     f16d_status st = reg_set_str(e, "f16damage.ctx.csv", NULL, csv_path, 0);
     if (st == F16D_OK)
         st = reg_set_str(e, "f16damage.ctx.json", NULL, json_path, 0);
+    /* the sandbox's output directory: where the engine's outputs go */
+    const char *p = csv_path ? csv_path : json_path;
+    const char *slash = p ? strrchr(p, '/') : NULL;
+    if (st == F16D_OK && slash) {
+        char dir[4096];
+        size_t n = (size_t)(slash - p);
+        if (n == 0)
+            n = 1; /* "/x.csv" -> "/" */
+        if (n >= sizeof dir)
+            return F16D_E_INVALID_ARG;
+        memcpy(dir, p, n);
+        dir[n] = 0;
+        st = reg_set_str(e, L_REG_OUTDIR, NULL, dir, 0);
+    } else if (st == F16D_OK) {
+        st = reg_set_str(e, L_REG_OUTDIR, NULL, NULL, 0);
+    }
     return st;
 }
 
@@ -297,6 +313,21 @@ static void set_script_dir(f16d_lua *e, const char *path)
 {
     lua_State *L = e->L;
     const char *slash = strrchr(path, '/');
+    if (e->cfg.sandbox) {
+        /* only the scenario's own directory (and the embedded modules) */
+        if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_PACKAGE) != LUA_TTABLE) {
+            lua_pop(L, 1);
+            return;
+        }
+        if (slash)
+            lua_pushlstring(L, path, (size_t)(slash - path) + 1);
+        else
+            lua_pushliteral(L, "./");
+        lua_pushfstring(L, "%s?.lua;%s?/init.lua", lua_tostring(L, -1), lua_tostring(L, -1));
+        lua_setfield(L, -3, "path");
+        lua_pop(L, 2);
+        return;
+    }
     if (lua_getglobal(L, "package") != LUA_TTABLE || !slash) {
         lua_pop(L, 1);
         return;

@@ -90,26 +90,6 @@ static double opt_num_alias(lua_State *L, int t, const char *k, const char *json
     return opt_num_field(L, t, b ? json_k : k, dflt);
 }
 
-/* A misspelt field is an error, not a silently ignored default. */
-static void check_keys(lua_State *L, int t, const char *type, const char *const *allowed)
-{
-    lua_pushnil(L);
-    while (lua_next(L, t)) {
-        int known = 0;
-        if (lua_type(L, -2) == LUA_TSTRING) {
-            const char *k = lua_tostring(L, -2);
-            for (int i = 0; allowed[i] && !known; i++)
-                known = strcmp(k, allowed[i]) == 0;
-            if (!known)
-                luaL_error(L, "%s: unknown event field '%s'", type, k);
-        } else {
-            luaL_error(L, "%s: event fields must be named (got a %s key)", type,
-                       luaL_typename(L, -2));
-        }
-        lua_pop(L, 1);
-    }
-}
-
 static const char *const *allowed_keys(f16d_event_type type)
 {
     static const char *const sl[] = {"type", "t", "trigger_time", "label", "section",
@@ -146,7 +126,7 @@ void l_event_check(lua_State *L, int idx, f16d_event *ev)
     if (ti < 0)
         luaL_error(L, "unknown event type '%s'", type);
     ev->type = (f16d_event_type)ti;
-    check_keys(L, t, type, allowed_keys(ev->type));
+    l_check_keys(L, t, type, "event field", allowed_keys(ev->type));
     ev->trigger_time_s = opt_num_alias(L, t, "t", "trigger_time", 0.0);
     if (ev->trigger_time_s < 0.0)
         luaL_error(L, "event field 't': must be >= 0");
@@ -307,7 +287,7 @@ static int m_schedule(lua_State *L)
     }
     if (l_sim_healthy_run(L))
         return 0;
-    return l_sim_raise(L, s, f16d_damage_schedule(s->damage, &ev), "schedule");
+    return l_damage_raise(L, s, f16d_damage_schedule(s->damage, &ev), "schedule");
 }
 
 /* sim:inject(event[, t]): one-shot; default time now, so it is due and
@@ -322,7 +302,7 @@ static int m_inject(lua_State *L)
         return luaL_error(L, "inject: time must be finite and >= 0");
     if (l_sim_healthy_run(L))
         return 0;
-    return l_sim_raise(L, s, f16d_damage_inject(s->damage, &ev), "inject");
+    return l_damage_raise(L, s, f16d_damage_inject(s->damage, &ev), "inject");
 }
 
 /* sim:preset(name) or sim:preset(param_name, {params}) for the
@@ -334,7 +314,14 @@ static int m_preset(lua_State *L)
     f16d_status st;
     if (strcmp(name, "stab_efficiency_step") == 0 || strcmp(name, "aileron_schedule") == 0 ||
         strcmp(name, "rudder_loss") == 0) {
+        static const char *const k_step[] = {"t", "surface", "mu", NULL};
+        static const char *const k_ail[] = {"t", "surface", "dt_between_s", "levels", NULL};
+        static const char *const k_rud[] = {"t", NULL};
         luaL_checktype(L, 3, LUA_TTABLE);
+        l_check_keys(L, 3, name, "option",
+                     strcmp(name, "stab_efficiency_step") == 0 ? k_step
+                     : strcmp(name, "aileron_schedule") == 0   ? k_ail
+                                                               : k_rud);
         double t = opt_num_field(L, 3, "t", 1.0);
         char surface[F16D_NAME_MAX] = "";
         opt_str_field(L, 3, "surface", surface, sizeof surface, 0);
@@ -375,7 +362,7 @@ static int m_preset(lua_State *L)
             return 0;
         st = f16d_damage_load_preset(s->damage, name);
     }
-    return l_sim_raise(L, s, st, "preset");
+    return l_damage_raise(L, s, st, "preset");
 }
 
 static void names_field(lua_State *L, int t, const char *k, const char **buf, size_t max,
@@ -434,6 +421,10 @@ static int m_random_profile(lua_State *L)
         lua_newtable(L);
     lua_settop(L, 2);
     luaL_checktype(L, 2, LUA_TTABLE);
+    static const char *const keys[] = {"seed", "t_min_s", "t_max_s", "severity_min",
+                                       "severity_max", "events_min", "events_max", "types",
+                                       "sections", "surfaces", "modes", NULL};
+    l_check_keys(L, 2, "random_profile", "option", keys);
     lua_getfield(L, LUA_REGISTRYINDEX, L_REG_SEED);
     seed = lua_isinteger(L, -1) ? lua_tointeger(L, -1) : 1;
     lua_pop(L, 1);
@@ -463,7 +454,7 @@ static int m_random_profile(lua_State *L)
         spec.surfaces = surfaces;
     if (l_sim_healthy_run(L))
         return 0;
-    l_sim_raise(L, s, f16d_damage_random_profile(s->damage, &spec, (uint64_t)seed),
+    l_damage_raise(L, s, f16d_damage_random_profile(s->damage, &spec, (uint64_t)seed),
                 "random_profile");
     lua_settop(L, 1);
     lua_getfield(L, 1, "profile");
@@ -478,7 +469,7 @@ static int m_load_profile(lua_State *L)
     const char *path = luaL_checkstring(L, 2);
     if (l_sim_healthy_run(L))
         return 0;
-    return l_sim_raise(L, s, f16d_damage_load_profile(s->damage, path), "load_profile");
+    return l_damage_raise(L, s, f16d_damage_load_profile(s->damage, path), "load_profile");
 }
 
 /* sim:save_profile(path): the profile JSON, written atomically (a
@@ -487,12 +478,12 @@ static int m_load_profile(lua_State *L)
 static int m_save_profile(lua_State *L)
 {
     l_sim *s = l_sim_check(L, 1);
-    const char *path = luaL_checkstring(L, 2);
+    const char *path = l_output_path(L, luaL_checkstring(L, 2), "save_profile");
     char *text = NULL;
     char err[1200];
     f16d_status st = f16d_damage_profile_json(s->damage, &text);
     if (st != F16D_OK)
-        return l_sim_raise(L, s, st, "save_profile");
+        return l_damage_raise(L, s, st, "save_profile");
     f16d_atomic_file af;
     st = f16d_atomic_open(&af, path, err, sizeof err);
     if (st == F16D_OK) {

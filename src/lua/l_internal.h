@@ -29,6 +29,9 @@
 #define L_REG_PROGRESS "f16damage.progress" /* light userdata: double, sim time reached */
 #define L_REG_WARN "f16damage.warn"         /* light userdata: the engine's l_warn_sink */
 #define L_REG_ENVPOLICY "f16damage.envelope_policy" /* string: overrides every sim's policy */
+#define L_REG_SANDBOX "f16damage.sandbox"   /* true: the engine's sandbox is on */
+#define L_REG_OUTDIR "f16damage.outdir"     /* string: where sandboxed outputs go */
+#define L_REG_PACKAGE "f16damage.package"   /* the real package table (sandbox) */
 
 /* Where envelope warnings go besides the sim's own list (the CLI prints
  * them); fn may be NULL. Owned by the engine, outlives every sim. */
@@ -163,6 +166,8 @@ int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what);
 /* The same; where = 0: no "file:line:" of the caller (a step's failure is
  * the model's, not a line of the script that asked for the steps). */
 int l_sim_raise_at(lua_State *L, l_sim *s, f16d_status st, const char *what, int where);
+/* The same for a failed call on the damage handle: its message, not the sim's. */
+int l_damage_raise(lua_State *L, l_sim *s, f16d_status st, const char *what);
 int l_sim_healthy_run(lua_State *L);        /* nonzero in the healthy comparison run */
 /* Pushes "SRC:LINE" where the function at idx is defined ("?" for a C function). */
 void l_push_where(lua_State *L, int idx);
@@ -201,6 +206,17 @@ int l_pcall_msgh(lua_State *L);              /* message handler with traceback *
 /* ----------------------------------------------------------- run (l_run.c) */
 void l_run_methods(lua_State *L);
 void l_sim_advance(lua_State *L, int sim_idx, l_sim *s, uint64_t n_steps);
+
+/* ----------------------------------------------------------- argument checks (l_args.c) */
+/* Raises "<what>: unknown <noun> 'k' (accepted: a, b, ...)" for a key of
+ * the table at t that is not in the NULL-terminated list allowed. */
+void l_check_keys(lua_State *L, int t, const char *what, const char *noun,
+                  const char *const *allowed);
+int l_sandboxed(lua_State *L);               /* the engine's sandbox is on */
+/* Pushes (and returns) the path a script's output goes to: unchanged
+ * outside the sandbox or for the engine's own outputs; in the sandbox a
+ * relative path without ".." under the output directory (raises otherwise). */
+const char *l_output_path(lua_State *L, const char *path, const char *what);
 
 /* ----------------------------------------------------------- engine glue */
 int l_interrupted(lua_State *L);             /* engine interrupt flag set */

@@ -311,7 +311,7 @@ void l_prop_set(lua_State *L, l_sim *s, const l_prop_ref *ref, double v)
         ev.trigger_time_s = l_sim_time(s);
         if (l_sim_healthy_run(L))
             return;
-        l_sim_raise(L, s, f16d_damage_apply(s->damage, &ev, ev.trigger_time_s), "set");
+        l_damage_raise(L, s, f16d_damage_apply(s->damage, &ev, ev.trigger_time_s), "set");
         s->mass_ok = s->out_ok = 0;
         l_view_sync(L, s);
         return;

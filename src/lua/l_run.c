@@ -356,6 +356,9 @@ static int m_run(lua_State *L)
         return luaL_error(L, "run: not available on a host damage handle (no plant)");
     luaL_checktype(L, 2, LUA_TTABLE);
     lua_settop(L, 2);
+    static const char *const keys[] = {"until_s", "every", "properties", "log", "csv",
+                                       "summary", "on_row", "on_finish", NULL};
+    l_check_keys(L, 2, "run", "option", keys);
     f16d_sim_config cfg;
     f16d_sim_config_get(s->sim, &cfg);
     double t0 = f16d_sim_time(s->sim);
@@ -420,6 +423,11 @@ static int m_run(lua_State *L)
     lua_getfield(L, 2, "log");
     lua_getfield(L, 2, "csv"); /* a CSV path in addition to a log table */
     lua_getfield(L, 2, "summary");
+    for (int i = 6; i <= 8; i++) /* the sandbox's rule for output paths */
+        if (lua_type(L, i) == LUA_TSTRING) {
+            l_output_path(L, lua_tostring(L, i), "run");
+            lua_replace(L, i);
+        }
     const char *sum_path = lua_tostring(L, -1);
     const char *csv_path = lua_type(L, 6) == LUA_TSTRING ? lua_tostring(L, 6) : lua_tostring(L, 7);
     if (!lua_isnil(L, 7) && !lua_isstring(L, 7))

@@ -143,6 +143,11 @@ static int safe_randomseed(lua_State *L)
 static int search_lua_text(lua_State *L)
 {
     const char *name = luaL_checkstring(L, 1);
+    if (strchr(name, '/') || strchr(name, '\\')) { /* a module name, never a path */
+        lua_pushfstring(L, "\n\tno file for '%s' (module names may not contain path separators)",
+                        name);
+        return 1;
+    }
     lua_getfield(L, lua_upvalueindex(1), "searchpath");
     lua_pushstring(L, name);
     lua_getfield(L, lua_upvalueindex(1), "path");
@@ -155,6 +160,32 @@ static int search_lua_text(lua_State *L)
                           lua_tostring(L, -1));
     lua_pushstring(L, file);
     return 2;
+}
+
+/* The script's `package`: a read-only view of the real table (which only
+ * require and the engine hold), so package.path, cpath and searchers
+ * cannot be changed to reach files outside the search path the engine set
+ * (the scenario's directory). */
+static int package_index(lua_State *L)
+{
+    static const char *const visible[] = {"loaded", "path", "cpath", "config", NULL};
+    const char *k = lua_tostring(L, 2);
+    for (int i = 0; k && visible[i]; i++)
+        if (strcmp(k, visible[i]) == 0) {
+            lua_getfield(L, lua_upvalueindex(1), k);
+            return 1;
+        }
+    return 0;
+}
+
+static int package_newindex(lua_State *L)
+{
+    luaL_where(L, 1); /* the line of the script that assigned */
+    lua_pushfstring(L, "package.%s: the package table is read-only in the sandbox "
+                       "(modules are found in the scenario's directory)",
+                    lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : "?");
+    lua_concat(L, 2);
+    return lua_error(L);
 }
 
 static void keep_only(lua_State *L, const char *lib, const char *const *keep)
@@ -227,7 +258,29 @@ static int open_sandbox(lua_State *L)
     lua_pushcclosure(L, search_lua_text, 1);
     lua_rawseti(L, -2, 2);
     lua_setfield(L, -3, "searchers");
+    lua_pop(L, 1);
+    /* the real package table for the engine (set_script_dir); the script
+     * sees a read-only proxy, also as package.loaded.package */
+    lua_pushvalue(L, -1);
+    lua_setfield(L, LUA_REGISTRYINDEX, L_REG_PACKAGE);
+    lua_newtable(L);
+    lua_createtable(L, 0, 3);
+    lua_pushvalue(L, -3);
+    lua_pushcclosure(L, package_index, 1);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, package_newindex);
+    lua_setfield(L, -2, "__newindex");
+    lua_pushliteral(L, "locked");
+    lua_setfield(L, -2, "__metatable");
+    lua_setmetatable(L, -2);
+    lua_pushvalue(L, -1);
+    lua_setglobal(L, "package");
+    lua_getfield(L, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
+    lua_insert(L, -2);
+    lua_setfield(L, -2, "package");
     lua_pop(L, 2);
+    lua_pushboolean(L, 1);
+    lua_setfield(L, LUA_REGISTRYINDEX, L_REG_SANDBOX);
     /* math.randomseed */
     lua_getglobal(L, "math");
     lua_getfield(L, -1, "randomseed");

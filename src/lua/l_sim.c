@@ -81,19 +81,16 @@ int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what)
     return l_sim_raise_at(L, s, st, what, 1);
 }
 
-int l_sim_raise_at(lua_State *L, l_sim *s, f16d_status st, const char *what, int where)
+/* The message of the handle that failed: each handle keeps its last
+ * message, so the other handle's may be a stale one from an earlier call. */
+static int raise_msg(lua_State *L, l_sim *s, f16d_status st, const char *what, int where,
+                     const char *msg)
 {
-    if (st == F16D_OK)
-        return 0;
     if (s->cb_err_set) {
         s->cb_err_set = 0;
         lua_pushstring(L, s->cb_err);
         return lua_error(L);
     }
-    const char *msg = s->sim ? f16d_sim_errmsg(s->sim) : f16d_damage_errmsg(s->damage);
-    const char *dmsg = f16d_damage_errmsg(s->damage);
-    if ((!msg || !*msg) && dmsg)
-        msg = dmsg;
     if (where)
         luaL_where(L, 1);
     else
@@ -102,6 +99,23 @@ int l_sim_raise_at(lua_State *L, l_sim *s, f16d_status st, const char *what, int
                     msg ? msg : "");
     lua_concat(L, 2);
     return lua_error(L);
+}
+
+int l_sim_raise_at(lua_State *L, l_sim *s, f16d_status st, const char *what, int where)
+{
+    if (st == F16D_OK)
+        return 0;
+    const char *msg = s->sim ? f16d_sim_errmsg(s->sim) : f16d_damage_errmsg(s->damage);
+    if ((!msg || !*msg) && s->sim) /* a step's failure may be the damage model's */
+        msg = f16d_damage_errmsg(s->damage);
+    return raise_msg(L, s, st, what, where, msg);
+}
+
+int l_damage_raise(lua_State *L, l_sim *s, f16d_status st, const char *what)
+{
+    if (st == F16D_OK)
+        return 0;
+    return raise_msg(L, s, st, what, 1, f16d_damage_errmsg(s->damage));
 }
 
 void l_push_where(lua_State *L, int idx)
@@ -259,6 +273,9 @@ static void apply_envelope(lua_State *L, l_sim *s, int idx, const char *what)
     if (!lua_istable(L, idx))
         luaL_error(L, "%s: envelope: table {policy=, alpha_min_rad=, ...} expected, got %s", what,
                    luaL_typename(L, idx));
+    char ewhat[64];
+    snprintf(ewhat, sizeof ewhat, "%s: envelope", what);
+    l_check_keys(L, idx, ewhat, "field", keys);
     lua_pushnil(L);
     while (lua_next(L, idx)) {
         int k = -1;
@@ -397,6 +414,10 @@ static int l_sim_new(lua_State *L)
         lua_newtable(L);
     lua_settop(L, 1);
     luaL_checktype(L, 1, LUA_TTABLE);
+    static const char *const keys[] = {"aircraft", "dt", "integrator", "controls", "physics",
+                                       "reference_geometry", "constant_airspeed", "xcg",
+                                       "envelope", NULL};
+    l_check_keys(L, 1, "sim", "option", keys);
     cfg.dt_s = opt_number(L, 1, "dt", cfg.dt_s);
     lua_getfield(L, LUA_REGISTRYINDEX, L_REG_DT);
     if (lua_isnumber(L, -1) && lua_tonumber(L, -1) > 0.0)
@@ -542,7 +563,13 @@ static void push_controls(lua_State *L, const f16d_controls *c)
 /* Reads a state table over `st` (missing fields keep their value). */
 static void read_state(lua_State *L, int t, f16d_state *st)
 {
+    static const char *const keys[] = {
+#define X(f) #f,
+        STATE_FIELDS(X)
+#undef X
+        NULL};
     luaL_checktype(L, t, LUA_TTABLE);
+    l_check_keys(L, t, "set_state", "field", keys);
 #define X(f) st->f = opt_number(L, t, #f, st->f);
     STATE_FIELDS(X)
 #undef X
@@ -550,7 +577,13 @@ static void read_state(lua_State *L, int t, f16d_state *st)
 
 static void read_controls(lua_State *L, int t, f16d_controls *c)
 {
+    static const char *const keys[] = {
+#define X(f) #f,
+        CTRL_FIELDS(X)
+#undef X
+        "elevator_rad", NULL};
     luaL_checktype(L, t, LUA_TTABLE);
+    l_check_keys(L, t, "set_controls", "field", keys);
 #define X(f) c->f = opt_number(L, t, #f, c->f);
     CTRL_FIELDS(X)
 #undef X
@@ -565,7 +598,7 @@ static void read_controls(lua_State *L, int t, f16d_controls *c)
 static void push_mass(lua_State *L, l_sim *s)
 {
     f16d_mass_properties m;
-    l_sim_raise(L, s, f16d_damage_mass_properties(s->damage, &m), "mass");
+    l_damage_raise(L, s, f16d_damage_mass_properties(s->damage, &m), "mass");
     lua_createtable(L, 0, 3);
     set_num(L, "mass_kg", m.mass_kg);
     lua_createtable(L, 3, 0);
@@ -587,7 +620,7 @@ static void push_geometry(lua_State *L, l_sim *s)
     f16d_reference_geometry mode = F16D_REFGEOM_EFFECTIVE;
     if (s->sim && f16d_sim_config_get(s->sim, &cfg) == F16D_OK)
         mode = cfg.reference_geometry;
-    l_sim_raise(L, s, f16d_damage_geometry(s->damage, mode, &g), "geometry");
+    l_damage_raise(L, s, f16d_damage_geometry(s->damage, mode, &g), "geometry");
     lua_createtable(L, 0, 9);
     set_num(L, "S_m2", g.S_m2);
     set_num(L, "b_m", g.b_m);
@@ -652,9 +685,16 @@ static int m_trim(lua_State *L)
     f16d_trim_result res;
     memset(&rq, 0, sizeof rq);
     memset(&res, 0, sizeof res);
+    static const char *const keys[] = {"altitude_m", "airspeed_mps", "gamma_rad",
+                                       "turn_rate_rps", "free_bank", "split_stab", NULL};
     luaL_checktype(L, 2, LUA_TTABLE);
-    rq.altitude_m = opt_number(L, 2, "altitude_m", 3000.0);
-    rq.airspeed_mps = opt_number(L, 2, "airspeed_mps", 150.0);
+    l_check_keys(L, 2, "trim", "option", keys);
+    if (lua_getfield(L, 2, "altitude_m") == LUA_TNIL ||
+        lua_getfield(L, 2, "airspeed_mps") == LUA_TNIL)
+        return luaL_error(L, "trim: 'altitude_m' and 'airspeed_mps' are required");
+    lua_pop(L, 2);
+    rq.altitude_m = opt_number(L, 2, "altitude_m", 0.0);
+    rq.airspeed_mps = opt_number(L, 2, "airspeed_mps", 0.0);
     rq.gamma_rad = opt_number(L, 2, "gamma_rad", 0.0);
     rq.turn_rate_rps = opt_number(L, 2, "turn_rate_rps", 0.0);
     lua_getfield(L, 2, "free_bank");

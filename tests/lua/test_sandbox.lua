@@ -19,4 +19,22 @@ local b = { math.random(), math.random(1, 100) }
 H.eq(a[1], b[1], "same seed, same numbers") H.eq(a[2], b[2], "same integers")
 H.eq(f16.param("missing", 7), 7, "param default")
 io.write("") -- allowed: standard output
+-- the package table is a read-only view: no re-pointing require at the system
+H.raises(function() package.path = "/etc/?" end, "the package table is read-only")
+H.raises(function() package.cpath = "/usr/lib/?.so" end, "the package table is read-only")
+H.eq(package.searchers, nil, "searchers hidden")
+H.eq(package.loaded.package, package, "package.loaded.package is the view")
+H.ok(not package.path:find("/etc", 1, true), "path unchanged")
+H.raises(require, "not found", "/etc/passwd")
+H.raises(require, "not found", "../../../../etc/passwd")
+-- outputs: relative paths under the output directory only
+local sim = f16.sim {}
+H.raises(function() sim:save_profile("/tmp/f16d_sandbox_escape.json") end, "is absolute")
+H.raises(function() sim:save_profile("../f16d_sandbox_escape.json") end, "contains '..'")
+H.raises(function() sim:save_profile("a/../../f16d_sandbox_escape.json") end, "contains '..'")
+H.raises(function() sim:run { until_s = 0, log = "/tmp/f16d_sandbox_escape.csv" } end,
+         "run: output path '/tmp/f16d_sandbox_escape.csv' is absolute")
+H.raises(function() sim:run { until_s = 0, csv = "../x.csv" } end, "contains '..'")
+H.raises(function() sim:run { until_s = 0, summary = "/tmp/x.json" } end, "is absolute")
+sim:save_profile("sandbox_saved_profile.json") -- relative: allowed
 print("test_sandbox ok")

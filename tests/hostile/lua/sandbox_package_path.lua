@@ -1,0 +1,3 @@
+-- Re-pointing the module search path at the system: the package table is read-only.
+package.path = "/etc/?"
+require "passwd"
