@@ -1,8 +1,10 @@
 -- f16damage.expect: expectation constructors for scenario files. Each
--- returns {name=, kind=, paths={...}, check=fn(run) -> passed, message}
--- evaluated by f16damage.scenario on the recorded trajectory (`run.log`:
--- one array per property path, "sim/time-sec" for time) and, for
--- bit_identical_until, the healthy run of the same setup.
+-- returns {name=, kind=, paths={...}, stream=fn(env) -> {row=, finish=}}
+-- evaluated by f16damage.scenario row by row as the run produces them
+-- (nothing of the trajectory is stored) and, for bit_identical_until,
+-- against the healthy run of the same setup stepped alongside. A
+-- hand-written {name=, check=fn(run) -> passed, message} is called once at
+-- the end with run = {summary=, sim=, last=}.
 --
 -- A predicate is either a function(sample) -> boolean[, message] where
 -- sample.t is the time and sample["aero/alpha-rad"] a recorded property,
@@ -22,21 +24,15 @@ for _, o in ipairs { "<", "<=", ">", ">=" } do
   ops["abs" .. o] = function(a, b) return ops[o](math.abs(a), b) end
 end
 
--- A reusable view of row i of a log.
-local function sampler(log)
-  local row = 1
-  local view = setmetatable({}, {
-    __index = function(_, k)
-      if k == "t" then k = TIME end
-      local col = log[k]
-      if type(col) ~= "table" then
-        error(("property '%s' is not recorded (add it to the scenario's record list)"):format(tostring(k)), 2)
-      end
-      return col[row]
-    end,
-  })
-  return function(i) row = i return view end
-end
+-- The row table sim:run passes to on_row (one table reused for every row)
+-- gets this metatable: s.t is the time, and reading a path that is not
+-- recorded is an error naming it.
+M._row_mt = {
+  __index = function(r, k)
+    if k == "t" then return rawget(r, TIME) end
+    error(("property '%s' is not recorded (add it to the scenario's record list)"):format(tostring(k)), 2)
+  end,
+}
 
 -- compile(pred, where) -> fn(sample) -> ok[, message], paths, describe.
 -- A {path, op, value} predicate returns no message: its describe(sample)
@@ -60,53 +56,61 @@ local function check_name(name, where)
   if type(name) ~= "string" then error(where .. ": name (string) expected", 3) end
 end
 
-local function eval_rows(run, fn, i0, i1, want_all, describe)
-  local at = sampler(run.log)
-  local t = run.log[TIME]
-  local last_msg
-  for i = i0, i1 do
-    local ok, msg = fn(at(i))
-    if want_all and not ok then
-      if msg == nil and describe then msg = describe(at(i)) end
-      return false, ("fails at t=%.4f s: %s"):format(t[i], msg or "predicate false")
-    elseif not want_all and ok then
-      return true, ("holds at t=%.4f s"):format(t[i])
-    end
-    last_msg = msg
-  end
-  if want_all then return true, "held" end
-  if last_msg == nil and describe and i1 >= i0 then last_msg = describe(at(i1)) end
-  return false, ("never held%s"):format(last_msg and ("; last: " .. last_msg) or "")
-end
+-- Streaming expectations: stream(env) returns {row = fn(sample, i) ->
+-- done, finish = fn(run) -> passed, message}. f16damage.scenario feeds
+-- every recorded row, in order, to row (until it returns true: the verdict
+-- is known) and then calls finish with run = {summary=, sim=, last=} (last:
+-- the last row). Each keeps O(1) state, so memory stays flat whatever the
+-- length of the run.
 
--- Index range of samples with t0 <= t <= t1.
-local function window(run, t0, t1)
-  local t = run.log[TIME]
-  local i0, i1 = nil, nil
-  for i = 1, run.log.n do
-    if t[i] >= t0 - EPS_T and t[i] <= t1 + EPS_T then
-      i0 = i0 or i
-      i1 = i
-    end
+-- The rows with t0 <= t <= t1 must all satisfy fn (within, always).
+local function all_rows(fn, describe, t0, t1, empty_msg)
+  return function()
+    local seen, fail = false, nil
+    return {
+      row = function(s)
+        local t = s[TIME]
+        if t > t1 + EPS_T then return true end
+        if t < t0 - EPS_T then return false end
+        seen = true
+        local ok, msg = fn(s)
+        if not ok then
+          if msg == nil and describe then msg = describe(s) end
+          fail = ("fails at t=%.4f s: %s"):format(t, msg or "predicate false")
+          return true
+        end
+        return false
+      end,
+      finish = function()
+        if not seen then return false, empty_msg end
+        if fail then return false, fail end
+        return true, "held"
+      end,
+    }
   end
-  return i0, i1
 end
 
 --- expect.at(name, t_s, pred): pred holds at the first sample at or after t_s.
 function M.at(name, t_s, pred)
   check_name(name, "expect.at")
   local fn, paths, describe = compile(pred, "expect.at")
-  return { name = name, kind = "at", paths = paths, check = function(run)
-    local t = run.log[TIME]
-    for i = 1, run.log.n do
-      if t[i] >= t_s - EPS_T then
-        local sample = sampler(run.log)(i)
-        local ok, msg = fn(sample)
-        if msg == nil and describe then msg = describe(sample) end
-        return ok and true or false, ("at t=%.4f s: %s"):format(t[i], msg or (ok and "true" or "false"))
-      end
-    end
-    return false, ("the run ended before t=%g s"):format(t_s)
+  return { name = name, kind = "at", paths = paths, stream = function()
+    local passed, message
+    return {
+      row = function(s)
+        local t = s[TIME]
+        if t < t_s - EPS_T then return false end
+        local ok, msg = fn(s)
+        if msg == nil and describe then msg = describe(s) end
+        passed = ok and true or false
+        message = ("at t=%.4f s: %s"):format(t, msg or (ok and "true" or "false"))
+        return true
+      end,
+      finish = function()
+        if passed == nil then return false, ("the run ended before t=%g s"):format(t_s) end
+        return passed, message
+      end,
+    }
   end }
 end
 
@@ -114,20 +118,16 @@ end
 function M.within(name, t0_s, t1_s, pred)
   check_name(name, "expect.within")
   local fn, paths, describe = compile(pred, "expect.within")
-  return { name = name, kind = "within", paths = paths, check = function(run)
-    local i0, i1 = window(run, t0_s, t1_s)
-    if not i0 then return false, ("no sample in [%g, %g] s"):format(t0_s, t1_s) end
-    return eval_rows(run, fn, i0, i1, true, describe)
-  end }
+  return { name = name, kind = "within", paths = paths,
+           stream = all_rows(fn, describe, t0_s, t1_s, ("no sample in [%g, %g] s"):format(t0_s, t1_s)) }
 end
 
 --- expect.always(name, pred): pred holds at every sample of the run.
 function M.always(name, pred)
   check_name(name, "expect.always")
   local fn, paths, describe = compile(pred, "expect.always")
-  return { name = name, kind = "always", paths = paths, check = function(run)
-    return eval_rows(run, fn, 1, run.log.n, true, describe)
-  end }
+  return { name = name, kind = "always", paths = paths,
+           stream = all_rows(fn, describe, -math.huge, math.huge, "no sample") }
 end
 
 --- expect.eventually(name, pred[, t0_s, t1_s]): pred holds at some sample
@@ -135,10 +135,34 @@ end
 function M.eventually(name, pred, t0_s, t1_s)
   check_name(name, "expect.eventually")
   local fn, paths, describe = compile(pred, "expect.eventually")
-  return { name = name, kind = "eventually", paths = paths, check = function(run)
-    local i0, i1 = window(run, t0_s or -math.huge, t1_s or math.huge)
-    if not i0 then return false, "no sample in the window" end
-    return eval_rows(run, fn, i0, i1, false, describe)
+  local t0, t1 = t0_s or -math.huge, t1_s or math.huge
+  return { name = name, kind = "eventually", paths = paths, stream = function()
+    local seen, held, last_msg = false, nil, nil
+    -- a {path, op, value} predicate describes the last row of the window:
+    -- keep its one value, not the row
+    local path, last = paths[1], {}
+    return {
+      row = function(s)
+        local t = s[TIME]
+        if t > t1 + EPS_T then return true end
+        if t < t0 - EPS_T then return false end
+        seen = true
+        local ok, msg = fn(s)
+        if ok then
+          held = ("holds at t=%.4f s"):format(t)
+          return true
+        end
+        last_msg = msg
+        if describe then last[path] = s[path] end
+        return false
+      end,
+      finish = function()
+        if not seen then return false, "no sample in the window" end
+        if held then return true, held end
+        if last_msg == nil and describe then last_msg = describe(last) end
+        return false, ("never held%s"):format(last_msg and ("; last: " .. last_msg) or "")
+      end,
+    }
   end }
 end
 
@@ -146,8 +170,14 @@ end
 function M.final(name, pred)
   check_name(name, "expect.final")
   local fn, paths, describe = compile(pred, "expect.final")
-  return { name = name, kind = "final", paths = paths, check = function(run)
-    return eval_rows(run, fn, run.log.n, run.log.n, true, describe)
+  return { name = name, kind = "final", paths = paths, stream = function()
+    return { finish = function(run)
+      local s = run.last
+      local ok, msg = fn(s)
+      if ok then return true, "held" end
+      if msg == nil and describe then msg = describe(s) end
+      return false, ("fails at t=%.4f s: %s"):format(s[TIME], msg or "predicate false")
+    end }
   end }
 end
 
@@ -156,39 +186,63 @@ end
 function M.summary(name, fn)
   check_name(name, "expect.summary")
   if type(fn) ~= "function" then error("expect.summary: function expected", 2) end
-  return { name = name, kind = "summary", paths = {}, check = function(run)
-    local ok, msg = fn(run.summary)
-    return ok and true or false, msg or (ok and "held" or "false")
+  return { name = name, kind = "summary", paths = {}, stream = function()
+    return { finish = function(run)
+      local ok, msg = fn(run.summary)
+      return ok and true or false, msg or (ok and "held" or "false")
+    end }
   end }
 end
 
 --- expect.bit_identical_until(name, t_s): every recorded quantity equals
 --- (==, bit for bit) the healthy run of the same setup at every sample
---- before t_s, and the runs differ somewhere after it.
+--- before t_s, and the runs differ in the sample interval that contains
+--- t_s. The healthy reference (env.reference(): the setup run again with
+--- every damage-adding call a no-op) is stepped in lockstep with the run
+--- and only that far, then closed.
 function M.bit_identical_until(name, t_s)
   check_name(name, "expect.bit_identical_until")
-  return { name = name, kind = "bit_identical_until", needs_healthy = true, paths = {},
-    check = function(run)
-      local h = run.healthy
-      local t = run.log[TIME]
-      local differs_after = false
-      for path, col in pairs(run.log) do
-        local hc = h[path]
-        if type(col) == "table" and type(hc) == "table" then
-          for i = 1, run.log.n do
-            if t[i] < t_s - EPS_T then
-              if col[i] ~= hc[i] and not (col[i] ~= col[i] and hc[i] ~= hc[i]) then
-                return false, ("%s differs at t=%.4f s: %.17g vs healthy %.17g"):format(path, t[i], col[i], hc[i])
-              end
-            elseif col[i] ~= hc[i] then
-              differs_after = true
+  return { name = name, kind = "bit_identical_until", paths = {}, stream = function(env)
+    local ref = env.reference()
+    local paths = env.paths
+    local passed, message
+    local function done(p, m)
+      passed, message = p, m
+      ref.close()
+      return true
+    end
+    return {
+      row = function(s, i)
+        ref.sync(i)
+        local h = ref.sim
+        local t = s[TIME]
+        if t < t_s - EPS_T then
+          for k = 1, #paths do
+            local p = paths[k]
+            local a, b = s[p], h:get(p)
+            if a ~= b and not (a ~= a and b ~= b) then
+              return done(false, ("%s differs at t=%.4f s: %.17g vs healthy %.17g"):format(p, t, a, b))
             end
           end
+          return false
         end
-      end
-      if not differs_after then return false, "identical to the healthy run after t too (no damage effect)" end
-      return true, ("bit-identical before t=%g s, differs after"):format(t_s)
-    end }
+        for k = 1, #paths do
+          if s[paths[k]] ~= h:get(paths[k]) then
+            return done(true, ("bit-identical before t=%g s, differs after"):format(t_s))
+          end
+        end
+        if t > t_s + EPS_T then
+          return done(false, ("identical to the healthy run after t=%g s too (no damage effect by t=%.4f s)"):format(t_s, t))
+        end
+        return false
+      end,
+      finish = function()
+        ref.close()
+        if passed == nil then return false, ("the run ended before t=%g s"):format(t_s) end
+        return passed, message
+      end,
+    }
+  end }
 end
 
 return M

@@ -25,7 +25,7 @@ function M.scenario(t)
   if type(t.setup) ~= "function" then error("scenario: 'setup' (function returning a sim) required", 2) end
   if t.until_s ~= nil and type(t.until_s) ~= "number" then error("scenario: 'until_s' must be a number", 2) end
   for i, e in ipairs(t.expect or {}) do
-    if type(e) ~= "table" or type(e.check) ~= "function" then
+    if type(e) ~= "table" or (type(e.stream) ~= "function" and type(e.check) ~= "function") then
       error(("scenario: expect[%d] is not an expectation (use f16damage.expect.*)"):format(i), 2)
     end
   end

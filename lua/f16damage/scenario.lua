@@ -2,13 +2,15 @@
 -- calls t.setup(ctx) for a sim, runs it to until_s recording the default
 -- properties, t.record and the paths the expectations name, writes the
 -- CSV/JSON outputs the engine asked for (f16damage run/test --csv/--json),
--- and, when opts.evaluate, evaluates t.expect. A bit_identical_until
--- expectation triggers a second, healthy run of the same setup (every
--- damage-adding call is a no-op in it). t.envelope (a policy string or an
+-- and, when opts.evaluate, evaluates t.expect row by row as the run
+-- produces the rows (sim:run's on_row: memory stays flat whatever until_s).
+-- A bit_identical_until expectation steps a second, healthy sim of the same
+-- setup (every damage-adding call is a no-op in it) alongside, up to its t. t.envelope (a policy string or an
 -- envelope table) is applied to the sim setup returns. An expectation
 -- whose check raises makes the run fail (outputs left *.incomplete).
--- Returns {{name=, passed=, message=}}.
+-- Returns {{name=, passed=, message=}}, summary.
 local f16 = require "f16damage"
+local expect = require "f16damage.expect"
 
 local M = {}
 
@@ -42,18 +44,30 @@ local function make_sim(t, ctx)
   return sim
 end
 
-local function healthy_run(t, ctx, opts)
+-- The healthy reference of bit_identical_until: the same setup made with
+-- every damage-adding call a no-op, stepped in lockstep with the main run
+-- (sync(i) brings it to the main run's row i; the flag is on while it
+-- steps, as its triggers and callbacks may add damage) and closed as soon
+-- as the expectation has its verdict, so it runs only as far as needed.
+local function reference(t, ctx, every, n_steps)
   f16._set_healthy(true)
-  local ok, res = pcall(function()
-    local sim = make_sim(t, ctx)
-    local log = {}
-    sim:run { until_s = opts.until_s, every = opts.every, properties = opts.paths, log = log }
-    sim:close()
-    return log
-  end)
+  local ok, h = pcall(make_sim, t, ctx)
   f16._set_healthy(false)
-  if not ok then error(res, 0) end
-  return res
+  if not ok then error("the healthy reference run failed: " .. tostring(h), 0) end
+  local r = { sim = h }
+  function r.sync(i)
+    local k = i > 1 and math.min(every, n_steps - (i - 2) * every) or 0
+    if k > 0 then
+      f16._set_healthy(true)
+      local okk, err = pcall(h.step, h, k)
+      f16._set_healthy(false)
+      if not okk then error("the healthy reference run failed: " .. tostring(err), 0) end
+    end
+  end
+  function r.close()
+    if not r.closed then r.closed = true h:close() end
+  end
+  return r
 end
 
 function M.run(t, opts)
@@ -64,29 +78,73 @@ function M.run(t, opts)
   local every = t.every or 1
   local paths = paths_of(t)
   local sim = make_sim(t, ctx)
-  local log = {}
   local results = {}
-  -- The expectations are evaluated inside the run (on_finish, before the
-  -- outputs are committed): a check that raises is a fault of the scenario,
-  -- not a verdict, so the run fails and its outputs stay *.incomplete.
-  local function evaluate(summary)
-    local run = { log = log, summary = summary, sim = sim }
-    for _, e in ipairs(t.expect) do
-      if e.needs_healthy and not run.healthy then
-        run.healthy = healthy_run(t, ctx, { until_s = until_s, every = every, paths = paths })
-      end
-      local ok, passed, msg = pcall(e.check, run)
-      if not ok then
-        error(("expectation '%s' raised an error: %s"):format(tostring(e.name), tostring(passed)), 0)
-      end
+  local run_opts = { until_s = until_s, every = every, properties = paths,
+                     csv = ctx.csv or t.csv, summary = ctx.json or t.summary }
+  if not (opts.evaluate and t.expect and t.expect[1]) then
+    local summary = sim:run(run_opts)
+    sim:close()
+    return results, summary
+  end
+  -- The expectations are evaluated as the run goes: each recorded row is
+  -- fed to every expectation still waiting for its verdict (nothing of the
+  -- trajectory is kept), and each is finished inside the run (on_finish,
+  -- before the outputs are committed): a check that raises is a fault of
+  -- the scenario, not a verdict, so the run fails and its outputs stay
+  -- *.incomplete.
+  local t0, dt = sim:get("sim/time-sec"), sim:config().dt
+  local n_steps = until_s > t0 and math.ceil((until_s - t0) / dt - 1e-9) or 0
+  local refs = {}
+  local all_paths = { "sim/time-sec" }
+  for _, p in ipairs(paths) do all_paths[#all_paths + 1] = p end
+  local env = { paths = all_paths, reference = function()
+    local r = reference(t, ctx, every, n_steps)
+    refs[#refs + 1] = r
+    return r
+  end }
+  local streams, active = {}, {}
+  for i, e in ipairs(t.expect) do
+    local st = e.stream and e.stream(env) or { finish = e.check }
+    streams[i] = st
+    if st.row then active[#active + 1] = i end
+  end
+  local function raised(i, err)
+    error(("expectation '%s' raised an error: %s"):format(tostring(t.expect[i].name), tostring(err)), 0)
+  end
+  local n_row, last, current = 0, nil, nil
+  local function feed(r)
+    local j = 1
+    while active[j] do
+      current = active[j]
+      if streams[current].row(r, n_row) then table.remove(active, j) else j = j + 1 end
+    end
+  end
+  run_opts.on_row = function(r)
+    n_row = n_row + 1
+    if n_row == 1 then
+      setmetatable(r, expect._row_mt)
+      last = r
+    end
+    if active[1] then
+      local ok, err = pcall(feed, r)
+      if not ok then raised(current, err) end
+    end
+  end
+  run_opts.on_finish = function(summary)
+    local run = { summary = summary, sim = sim, last = last }
+    for i, e in ipairs(t.expect) do
+      local ok, passed, msg = pcall(streams[i].finish, run)
+      if not ok then raised(i, passed) end
       results[#results + 1] = { name = e.name, passed = passed and true or false, message = msg or "" }
     end
   end
-  local summary = sim:run { until_s = until_s, every = every, properties = paths, log = log,
-                            csv = ctx.csv or t.csv, summary = ctx.json or t.summary,
-                            on_finish = opts.evaluate and t.expect and evaluate or nil }
+  -- the references are closed however the run ends
+  local _ <close> = setmetatable({}, { __close = function()
+    for _, r in ipairs(refs) do r.close() end
+  end })
+  local summary = sim:run(run_opts)
   sim:close()
-  return results, summary, log
+  return results, summary
 end
 
 return M

@@ -2,8 +2,10 @@
  * l_run.c — stepping and runs: the step loop shared by sim:step and
  * sim:run (per-step Lua work only when callbacks are registered, otherwise
  * whole blocks of C steps), and sim:run{until_s=, log=path|table, every=n,
- * properties={...}, summary=path, on_finish=fn} which samples resolved properties every
- * n steps into a CSV file (header of property paths) or a Lua table, and
+ * properties={...}, summary=path, on_row=fn, on_finish=fn} which samples resolved
+ * properties every n steps into a CSV file (header of property paths), a Lua
+ * table (one array per property: grows with the run) and/or on_row(row)
+ * (one reused table keyed by property path: flat memory), and
  * writes a JSON summary (events fired, min/max of logged quantities, final
  * state, envelope warnings, seed, versions); on_finish(summary) runs before
  * the outputs are committed. Files are written atomically (io/atomic_file.h:
@@ -326,7 +328,14 @@ static const char *const default_props[] = {
     "attitude/phi-rad", "attitude/theta-rad", "attitude/psi-rad", "velocities/p-rad_sec",
     "velocities/q-rad_sec", "velocities/r-rad_sec", "position/h-m", "propulsion/power-pct"};
 
-static void sample(lua_State *L, l_sim *s, writer *w, int log_idx, const int *ids, size_t n,
+/* One sample of the n resolved properties: min/max, the CSV line, the log
+ * table's column arrays (cols_idx: the columns by index) and the on_row
+ * table (row_idx: filled in place, keyed by the names at keys_idx). */
+typedef struct sink {
+    int cols_idx, row_idx, keys_idx;
+} sink;
+
+static void sample(lua_State *L, l_sim *s, writer *w, const sink *k, const int *ids, size_t n,
                    double *mn, double *mx, lua_Integer row)
 {
     FILE *fp = w->csv.fp;
@@ -338,15 +347,27 @@ static void sample(lua_State *L, l_sim *s, writer *w, int log_idx, const int *id
             mx[i] = v;
         if (fp && fprintf(fp, i ? ",%.17g" : "%.17g", v) < 0)
             w_fail(L, w, errno);
-        if (log_idx) {
-            lua_rawgeti(L, -1, (lua_Integer)i + 1); /* the column array */
+        if (k->cols_idx) {
+            lua_rawgeti(L, k->cols_idx, (lua_Integer)i + 1); /* the column array */
             lua_pushnumber(L, v);
             lua_rawseti(L, -2, row);
             lua_pop(L, 1);
         }
+        if (k->row_idx) {
+            lua_rawgeti(L, k->keys_idx, (lua_Integer)i + 1);
+            lua_pushnumber(L, v);
+            lua_rawset(L, k->row_idx);
+        }
     }
     if (fp && (fputc('\n', fp) == EOF || ferror(fp)))
         w_fail(L, w, errno);
+    if (k->row_idx) {
+        /* on_row(row): the same table every call, so a run of any length
+         * keeps nothing but what the callback keeps */
+        lua_pushvalue(L, k->row_idx - 1);
+        lua_pushvalue(L, k->row_idx);
+        lua_call(L, 1, 0);
+    }
 }
 
 static int m_run(lua_State *L)
@@ -373,6 +394,10 @@ static int m_run(lua_State *L)
         return luaL_error(L, "run: 'until_s' must be finite");
     if (every < 1)
         return luaL_error(L, "run: 'every' must be an integer >= 1");
+    int ty_on_row = lua_getfield(L, 2, "on_row");
+    lua_pop(L, 1);
+    if (ty_on_row != LUA_TNIL && ty_on_row != LUA_TFUNCTION)
+        return luaL_error(L, "run: 'on_row' must be a function(row)");
 
     /* Resolve every property before any step or file. 3 = id array. */
     int *ids;
@@ -465,11 +490,24 @@ static int m_run(lua_State *L)
         if (w->buffer)
             setvbuf(w->csv.fp, w->buffer, _IOFBF, W_BUFFER_BYTES);
     }
-    /* header */
+    /* 7 = log columns by index (or nil), 8 = on_row, 9 = the row table,
+     * 10 = the property names by index */
+    sink sk = {0, 0, 0};
+    lua_settop(L, 6);
     if (log_idx) {
-        lua_settop(L, 6);
-        lua_createtable(L, (int)n_ids, 0); /* 7: columns by index */
+        lua_createtable(L, (int)n_ids, 0);
+        sk.cols_idx = 7;
+    } else {
+        lua_pushnil(L);
     }
+    int ty_row = lua_getfield(L, 2, "on_row"); /* checked before any file was opened */
+    lua_createtable(L, 0, (int)n_ids);
+    lua_createtable(L, (int)n_ids, 0);
+    if (ty_row == LUA_TFUNCTION) {
+        sk.row_idx = 9;
+        sk.keys_idx = 10;
+    }
+    /* header */
     for (size_t i = 0; i < n_ids; i++) {
         char name[128];
         l_prop_name(&s->props[ids[i]], s->damage, name, sizeof name);
@@ -481,6 +519,10 @@ static int m_run(lua_State *L)
             lua_setfield(L, log_idx, name);
             lua_rawseti(L, 7, (lua_Integer)i + 1);
         }
+        if (sk.row_idx) {
+            lua_pushstring(L, name);
+            lua_rawseti(L, 10, (lua_Integer)i + 1);
+        }
     }
     if (w->csv.fp && fputc('\n', w->csv.fp) == EOF)
         w_fail(L, w, errno);
@@ -489,12 +531,12 @@ static int m_run(lua_State *L)
     if (until_s > t0)
         n_steps = (uint64_t)ceil((until_s - t0) / cfg.dt_s - 1e-9);
     lua_Integer row = 1;
-    sample(L, s, w, log_idx, ids, n_ids, mn, mx, row++);
+    sample(L, s, w, &sk, ids, n_ids, mn, mx, row++);
     for (uint64_t done = 0; done < n_steps;) {
         uint64_t k = n_steps - done < (uint64_t)every ? n_steps - done : (uint64_t)every;
         l_sim_advance(L, 1, s, k);
         done += k;
-        sample(L, s, w, log_idx, ids, n_ids, mn, mx, row++);
+        sample(L, s, w, &sk, ids, n_ids, mn, mx, row++);
         /* l_sim_advance checks the interrupt flag between its own blocks
          * only; a run of short advances (every = 1) checks it here */
         if ((row & 255) == 0 && done < n_steps && l_interrupted(L))

@@ -30,6 +30,18 @@ sim:reset()
 sim:run { until_s = 1, every = 10, log = log, properties = { "aero/alpha-rad" } }
 H.eq(log.n, 11, "rows") H.eq(#log["aero/alpha-rad"], 11, "column")
 
+-- on_row: one reused table per run, keyed by property path, same values as the log
+local rows, same, seen = 0, true, nil
+sim:reset()
+sim:run { until_s = 1, every = 10, properties = { "aero/alpha-rad" }, on_row = function(r)
+  rows = rows + 1
+  seen = seen or r
+  same = same and rawequal(seen, r) and r["aero/alpha-rad"] == log["aero/alpha-rad"][rows]
+    and r["sim/time-sec"] == log["sim/time-sec"][rows]
+end }
+H.eq(rows, 11, "on_row rows") H.ok(same, "on_row: one table, the log's values")
+H.raises(sim.run, "'on_row' must be a function", sim, { until_s = 1, on_row = 5 })
+
 -- a failed run leaves only the .incomplete marker
 os.remove "run2.csv" os.remove "run2.csv.incomplete" os.remove "run2.json.incomplete"
 sim:reset()

@@ -58,4 +58,35 @@ H.raises(X.at, "predicate must be a function", "n", 1, { "p", "<<", 1 })
 local bad = f16.scenario { name = "bad setup", setup = function() return 1 end }
 err = H.raises(f16.run_scenario, "scenario 'bad setup': setup must return a sim", bad)
 H.ok(err:find("test_scenario.lua:%d+: scenario 'bad setup'"), err)
+-- Streaming: the healthy reference of bit_identical_until is stepped only
+-- to the sample interval containing t (not to until_s), and its failure is
+-- reported as the healthy reference run's.
+local made, ref_steps = 0, 0
+local function lockstep(fail_ref)
+  made = 0
+  return f16.scenario {
+    name = "lockstep", until_s = 3,
+    setup = function()
+      made = made + 1
+      local is_ref = made == 2
+      local sim = f16.sim {}
+      sim:trim { altitude_m = 3000, airspeed_mps = 150 }
+      sim:schedule(0.5, f16.section_loss { section = "left_tip" })
+      sim:on_step(function(s)
+        if is_ref then
+          ref_steps = ref_steps + 1
+          if fail_ref and s.t > 0.2 then error("reference boom") end
+        end
+      end)
+      return sim
+    end,
+    expect = { X.bit_identical_until("until 0.5", 0.5), X.final("ran", { "sim/time-sec", ">", 2.9 }) },
+  }
+end
+res = f16.run_scenario(lockstep(false))
+H.ok(res[1].passed and res[2].passed, res[1].message)
+H.eq(made, 2, "one reference")
+H.ok(ref_steps >= 50 and ref_steps <= 52, "reference stepped to 0.5 s only: " .. ref_steps)
+err = H.raises(f16.run_scenario, "expectation 'until 0.5' raised an error: the healthy reference run failed: ", lockstep(true))
+H.ok(err:find("reference boom", 1, true), err)
 print("test_scenario ok")
