@@ -94,3 +94,15 @@ const char *l_output_path(lua_State *L, const char *path, const char *what)
     }
     return lua_tostring(L, -1);
 }
+
+int l_is_input_status(f16d_status st)
+{
+    return st == F16D_E_PARSE || st == F16D_E_IO || st == F16D_E_UNKNOWN_NAME;
+}
+
+int l_raise_input(lua_State *L)
+{
+    lua_pushvalue(L, -1);
+    lua_setfield(L, LUA_REGISTRYINDEX, L_REG_INPUTERR);
+    return lua_error(L);
+}

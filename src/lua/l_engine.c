@@ -54,14 +54,24 @@ static f16d_status fail_from_stack(f16d_lua *e, int rc)
     } else {
         set_err(e, m ? m : "(error object is not a string)");
     }
+    /* a bad input file (l_raise_input) is an input error, not a script bug */
+    int input = 0;
+    if (!why && m && lua_getfield(e->L, LUA_REGISTRYINDEX, L_REG_INPUTERR) == LUA_TSTRING) {
+        const char *im = lua_tostring(e->L, -1);
+        input = *im && strncmp(m, im, strlen(im)) == 0;
+    }
+    if (!why && m)
+        lua_pop(e->L, 1);
     lua_pop(e->L, 1);
-    return F16D_E_CALLBACK;
+    return input ? F16D_E_PARSE : F16D_E_CALLBACK;
 }
 
 /* Runs the function + nargs on top under pcall with a traceback. */
 static f16d_status pcall_top(f16d_lua *e, int nargs, int nres)
 {
     lua_State *L = e->L;
+    lua_pushnil(L);
+    lua_setfield(L, LUA_REGISTRYINDEX, L_REG_INPUTERR);
     int base = lua_gettop(L) - nargs;
     lua_pushcfunction(L, l_pcall_msgh);
     lua_insert(L, base);

@@ -469,7 +469,7 @@ static int m_load_profile(lua_State *L)
     const char *path = luaL_checkstring(L, 2);
     if (l_sim_healthy_run(L))
         return 0;
-    return l_damage_raise(L, s, f16d_damage_load_profile(s->damage, path), "load_profile");
+    return l_damage_raise_input(L, s, f16d_damage_load_profile(s->damage, path), "load_profile");
 }
 
 /* sim:save_profile(path): the profile JSON, written atomically (a

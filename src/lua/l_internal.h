@@ -32,6 +32,7 @@
 #define L_REG_SANDBOX "f16damage.sandbox"   /* true: the engine's sandbox is on */
 #define L_REG_OUTDIR "f16damage.outdir"     /* string: where sandboxed outputs go */
 #define L_REG_PACKAGE "f16damage.package"   /* the real package table (sandbox) */
+#define L_REG_INPUTERR "f16damage.input_error" /* message of the last bad-input-file error */
 
 /* Where envelope warnings go besides the sim's own list (the CLI prints
  * them); fn may be NULL. Owned by the engine, outlives every sim. */
@@ -168,6 +169,8 @@ int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what);
 int l_sim_raise_at(lua_State *L, l_sim *s, f16d_status st, const char *what, int where);
 /* The same for a failed call on the damage handle: its message, not the sim's. */
 int l_damage_raise(lua_State *L, l_sim *s, f16d_status st, const char *what);
+/* The same for loading a file into the damage handle (l_raise_input). */
+int l_damage_raise_input(lua_State *L, l_sim *s, f16d_status st, const char *what);
 int l_sim_healthy_run(lua_State *L);        /* nonzero in the healthy comparison run */
 /* Pushes "SRC:LINE" where the function at idx is defined ("?" for a C function). */
 void l_push_where(lua_State *L, int idx);
@@ -217,6 +220,12 @@ int l_sandboxed(lua_State *L);               /* the engine's sandbox is on */
  * outside the sandbox or for the engine's own outputs; in the sandbox a
  * relative path without ".." under the output directory (raises otherwise). */
 const char *l_output_path(lua_State *L, const char *path, const char *what);
+/* Raises the message on top as a bad input file (unreadable, malformed,
+ * unknown name in it): the engine then reports F16D_E_PARSE (exit 2), not
+ * a runtime error of the script. */
+int l_raise_input(lua_State *L);
+/* F16D_E_PARSE, F16D_E_IO, F16D_E_UNKNOWN_NAME: the file was bad */
+int l_is_input_status(f16d_status st);
 
 /* ----------------------------------------------------------- engine glue */
 int l_interrupted(lua_State *L);             /* engine interrupt flag set */

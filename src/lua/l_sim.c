@@ -84,7 +84,7 @@ int l_sim_raise(lua_State *L, l_sim *s, f16d_status st, const char *what)
 /* The message of the handle that failed: each handle keeps its last
  * message, so the other handle's may be a stale one from an earlier call. */
 static int raise_msg(lua_State *L, l_sim *s, f16d_status st, const char *what, int where,
-                     const char *msg)
+                     const char *msg, int input)
 {
     if (s->cb_err_set) {
         s->cb_err_set = 0;
@@ -98,6 +98,8 @@ static int raise_msg(lua_State *L, l_sim *s, f16d_status st, const char *what, i
     lua_pushfstring(L, "%s: %s%s%s", what, f16d_strerror(st), msg && *msg ? ": " : "",
                     msg ? msg : "");
     lua_concat(L, 2);
+    if (input && l_is_input_status(st))
+        return l_raise_input(L);
     return lua_error(L);
 }
 
@@ -108,14 +110,21 @@ int l_sim_raise_at(lua_State *L, l_sim *s, f16d_status st, const char *what, int
     const char *msg = s->sim ? f16d_sim_errmsg(s->sim) : f16d_damage_errmsg(s->damage);
     if ((!msg || !*msg) && s->sim) /* a step's failure may be the damage model's */
         msg = f16d_damage_errmsg(s->damage);
-    return raise_msg(L, s, st, what, where, msg);
+    return raise_msg(L, s, st, what, where, msg, 0);
 }
 
 int l_damage_raise(lua_State *L, l_sim *s, f16d_status st, const char *what)
 {
     if (st == F16D_OK)
         return 0;
-    return raise_msg(L, s, st, what, 1, f16d_damage_errmsg(s->damage));
+    return raise_msg(L, s, st, what, 1, f16d_damage_errmsg(s->damage), 0);
+}
+
+int l_damage_raise_input(lua_State *L, l_sim *s, f16d_status st, const char *what)
+{
+    if (st == F16D_OK)
+        return 0;
+    return raise_msg(L, s, st, what, 1, f16d_damage_errmsg(s->damage), 1);
 }
 
 void l_push_where(lua_State *L, int idx)
@@ -449,7 +458,12 @@ static int l_sim_new(lua_State *L)
     if (ac_path) {
         f16d_status st = f16d_aircraft_load_json(&ac, ac_path, err, sizeof err);
         if (st != F16D_OK)
-            return luaL_error(L, "sim: aircraft '%s': %s: %s", ac_path, f16d_strerror(st), err);
+        {
+            luaL_where(L, 1);
+            lua_pushfstring(L, "sim: aircraft '%s': %s: %s", ac_path, f16d_strerror(st), err);
+            lua_concat(L, 2);
+            return l_is_input_status(st) ? l_raise_input(L) : lua_error(L);
+        }
         cfg.aircraft = ac;
     }
     f16d_status st = f16d_sim_new(&s->sim, &cfg);

@@ -1,0 +1,3 @@
+-- A missing profile file opened by the scenario: exit 2.
+local f16 = require "f16damage"
+f16.sim {}:load_profile("no_such_profile.json")
