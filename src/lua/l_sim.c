@@ -792,6 +792,23 @@ static int m_step(lua_State *L)
     return 1;
 }
 
+/* sim:observation() -> {state (17, f16d_state order, SI), f_s per section
+ * in geometry order, thrust factor}: the learning agents' vector. */
+static int m_observation(lua_State *L)
+{
+    l_sim *s = check_plant(L, 1);
+    double obs[F16D_STATE_COUNT + 256 + 1]; /* up to the loader's 256 sections */
+    size_t n = 0;
+    l_sim_raise(L, s, f16d_sim_observation(s->sim, obs, sizeof obs / sizeof obs[0], &n),
+                "observation");
+    lua_createtable(L, (int)n, 0);
+    for (size_t i = 0; i < n; i++) {
+        lua_pushnumber(L, obs[i]);
+        lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+    return 1;
+}
+
 static int m_config(lua_State *L)
 {
     l_sim *s = check_plant(L, 1);
@@ -828,6 +845,7 @@ int l_sim_register(lua_State *L)
                                        {"set_controls", m_set_controls},
                                        {"reset", m_reset},   {"step", m_step},
                                        {"config", m_config}, {"close", m_close},
+                                       {"observation", m_observation},
                                        {"set_envelope", m_set_envelope},
                                        {"get_envelope", m_get_envelope},
                                        {"warnings", m_warnings},
