@@ -11,6 +11,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <math.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -247,12 +248,13 @@ static int run_main(int argc, char **argv, int default_scenario)
 {
     run_args a;
     memset(&a, 0, sizeof a);
+    a.until_s = a.dt_s = (double)NAN; /* not given (the parser takes finite numbers only) */
     const cli_opt opts[] = {
         {"--out", CLI_OPT_STRING, "DIR", "output folder (default: out/<scenario name>)",
          &a.out_dir, NULL},
-        {"--until", CLI_OPT_NUMBER, "S", "end time in seconds (default: the scenario's)",
+        {"--until", CLI_OPT_NUMBER, "S", "end time in seconds, > 0 (default: the scenario's)",
          &a.until_s, NULL},
-        {"--dt", CLI_OPT_NUMBER, "S", "integration step in seconds (default: the scenario's)",
+        {"--dt", CLI_OPT_NUMBER, "S", "integration step in seconds, in (0, 1] (default: the scenario's)",
          &a.dt_s, NULL},
         {"--seed", CLI_OPT_UINT, "S", "seed of random profiles (default 1)", &a.seed,
          &a.seed_given},
@@ -288,12 +290,22 @@ static int run_main(int argc, char **argv, int default_scenario)
         cli_list_free(&a.sets);
         return rc == CLI_PARSE_HELP ? CLI_OK : rc;
     }
-    if (a.until_s < 0 || a.dt_s < 0) {
-        cli_error("run", "--until and --dt must be positive");
+    /* 0 is not "not given": --dt 0 or --until 0 is bad usage, like a step
+     * longer than the model's 1 s limit (that was a runtime error, exit 3) */
+    int bad_dt = !isnan(a.dt_s) && !(a.dt_s > 0 && a.dt_s <= 1.0);
+    if (bad_dt || (!isnan(a.until_s) && !(a.until_s > 0))) {
+        if (bad_dt)
+            cli_error("run", "--dt: the integration step must be in (0, 1] s, got %g", a.dt_s);
+        else
+            cli_error("run", "--until: the end time must be > 0 s, got %g", a.until_s);
         free(pos);
         cli_list_free(&a.sets);
         return CLI_USAGE;
     }
+    if (isnan(a.dt_s))
+        a.dt_s = 0; /* the scenario's */
+    if (isnan(a.until_s))
+        a.until_s = 0;
     const char *path = npos ? pos[0] : DEFAULT_SCENARIO;
     if (!npos && access(path, R_OK) != 0) {
         cli_error(NULL, "no default scenario: %s not found here (run from the source tree, "

@@ -1,6 +1,6 @@
 # Fixes from the acceptance review: expectations evaluated in a streaming
 # way (flat memory whatever until_s; the healthy reference of
-# bit_identical_until run only up to its t).
+# bit_identical_until run only up to its t); --dt/--until validated.
 . "$(dirname "$0")/lib.sh"
 cd "$SRC" || exit 1
 
@@ -16,5 +16,17 @@ has "$WORK/out" "late sample: holds at t=9999.0000 s"
 # longer fails a long run of the default scenario
 expect_rc 0 "$F16DAMAGE" run scenarios/default.lua --until 3000 --no-plot --quiet --out "$WORK/def"
 hasnt "$WORK/err" "healthy"
+
+# --dt must be in (0, 1] and --until > 0: 0 is not "not given", 5 s is bad
+# usage (it was a runtime error), each named with its value, exit 2
+P=tests/scenarios/suite/pass_level.lua
+for bad in "--dt 0" "--dt 5" "--dt -0.01" "--until 0" "--until -1"; do
+  # shellcheck disable=SC2086
+  expect_rc 2 "$F16DAMAGE" run $P $bad --quiet --no-plot --out "$WORK/bad"
+  has "$WORK/err" "${bad% *}: " "$bad"
+  has "$WORK/err" "got ${bad#* }" "$bad"
+done
+[ ! -e "$WORK/bad" ] || fail "a rejected option still wrote outputs"
+expect_rc 0 "$F16DAMAGE" run $P --dt 1 --until 2 --quiet --no-plot --out "$WORK/dt1"
 
 finish
