@@ -13,7 +13,8 @@ return f16.scenario {
     local sim = f16.sim {}
     local trim = sim:trim { altitude_m = 3000, airspeed_mps = 150 }
     sim:preset "WING_STRIKE_LEFT_TIP"
-    sim:on_step(f16.controllers.sas { trim = trim.controls })
+    -- --set gain=1.5 scales every SAS gain (default 1)
+    sim:on_step(f16.controllers.sas { trim = trim.controls, gain = f16.param("gain", 1.0) })
     return sim
   end,
   expect = {

@@ -2,7 +2,8 @@
 -- interface. sas{trim=<trim result controls>, ...gains} returns a function
 -- for sim:on_step: a roll-rate damper with wing levelling on the aileron,
 -- a yaw damper on the rudder and a pitch damper with attitude hold on the
--- stabilator, all acting around the trimmed commands. Gains in SI
+-- stabilator, all acting around the trimmed commands; gain= scales them
+-- all (default 1). Gains in SI
 -- (rad of surface per rad or rad/s); signs follow the Stevens & Lewis
 -- F-16 surface conventions (positive aileron rolls left, positive rudder
 -- yaws left, positive stab pitches down).
@@ -13,9 +14,10 @@ local function clamp(x, lim) return x > lim and lim or (x < -lim and -lim or x) 
 function M.sas(o)
   assert(type(o) == "table" and type(o.trim) == "table", "sas: {trim = trim_result.controls} required")
   local trim = o.trim
-  local k_p, k_phi = o.k_p or 0.6, o.k_phi or 1.2
-  local k_r, k_beta = o.k_r or 0.8, o.k_beta or 0.0
-  local k_q, k_theta = o.k_q or 0.8, o.k_theta or 1.0
+  local g = o.gain or 1 -- scales every gain
+  local k_p, k_phi = g * (o.k_p or 0.6), g * (o.k_phi or 1.2)
+  local k_r, k_beta = g * (o.k_r or 0.8), g * (o.k_beta or 0.0)
+  local k_q, k_theta = g * (o.k_q or 0.8), g * (o.k_theta or 1.0)
   local theta0 = o.theta_rad
   local AIL, RUD, STAB = 21.5 * math.pi / 180, 30 * math.pi / 180, 25 * math.pi / 180
   local cmd = { throttle = trim.throttle }

@@ -152,6 +152,11 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
     scen_run_file(path, &opt, &res);
     double wall = now_s() - t0;
     signal(SIGINT, SIG_DFL);
+    /* even under --quiet: a --set that changed nothing must not pass
+     * silently (a warning, not an error: sweeps may set more than a file reads) */
+    for (size_t i = 0; i < res.n_unused_params; i++)
+        fprintf(stderr, "f16damage run: %s: warning: parameter '%s' was not used by the scenario\n",
+                path, res.unused_params[i]);
 
     switch (res.kind) {
     case SCEN_OK:

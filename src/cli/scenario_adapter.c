@@ -120,6 +120,31 @@ static void fail(scen_outcome *out, scen_kind kind, const char *msg)
     out->error = dup_str(msg);
 }
 
+/* The --set names no f16damage.param call read: a typo or a parameter the
+ * scenario does not have must not pass silently. */
+static void collect_unused(f16d_lua *eng, const cli_list *sets, scen_outcome *out)
+{
+    for (size_t i = 0; sets && i < sets->n; i++) {
+        const char *item = sets->items[i];
+        size_t n = strcspn(item, "=");
+        char *name = (char *)malloc(n + 1);
+        if (!name)
+            return;
+        memcpy(name, item, n);
+        name[n] = '\0';
+        char **p = f16d_lua_param_used(eng, name)
+                       ? NULL
+                       : (char **)realloc(out->unused_params,
+                                          (out->n_unused_params + 1) * sizeof *p);
+        if (!p) {
+            free(name);
+            continue;
+        }
+        p[out->n_unused_params++] = name;
+        out->unused_params = p;
+    }
+}
+
 void scen_run_file(const char *path, const scen_options *opt, scen_outcome *out)
 {
     memset(out, 0, sizeof *out);
@@ -182,6 +207,8 @@ void scen_run_file(const char *path, const scen_options *opt, scen_outcome *out)
             out->n_expects++;
         }
     }
+    if (st == F16D_OK) /* loaded and, for a scenario, run to the end */
+        collect_unused(eng, opt->sets, out);
     scen_current_engine = NULL;
     f16d_lua_free(eng);
 }
@@ -195,6 +222,9 @@ void scen_outcome_free(scen_outcome *out)
         free(out->expects[i].message);
     }
     free(out->expects);
+    for (size_t i = 0; i < out->n_unused_params; i++)
+        free(out->unused_params[i]);
+    free(out->unused_params);
     free(out->error);
     free(out->name);
     memset(out, 0, sizeof *out);

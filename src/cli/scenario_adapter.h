@@ -62,6 +62,8 @@ typedef struct scen_outcome {
     char *name;          /* the scenario's name, or "" */
     scen_expect *expects;
     size_t n_expects, n_failed;
+    char **unused_params; /* --set names the scenario never read (after a complete run) */
+    size_t n_unused_params;
 } scen_outcome;
 
 /* The engine of the scenario being run (for a SIGINT handler), or NULL. */

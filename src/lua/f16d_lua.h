@@ -69,6 +69,10 @@ F16D_API struct lua_State *f16d_lua_state(f16d_lua *eng);
  *  (numbers, true/false and strings are converted; value is kept as text
  *  when it is not a number or a boolean). */
 F16D_API f16d_status f16d_lua_set_param(f16d_lua *eng, const char *name, const char *value);
+/** Nonzero once a script has read parameter `name` through
+ *  f16damage.param (ctx.params included), set or not: after a run, a --set
+ *  the scenario never read can be reported instead of passing silently. */
+F16D_API int f16d_lua_param_used(f16d_lua *eng, const char *name);
 /** Overrides the scenario seed (also reseeds math.random). */
 F16D_API f16d_status f16d_lua_set_seed(f16d_lua *eng, uint64_t seed);
 /** Overrides the dt of every sim the scenario creates (0 = no override). */

@@ -204,6 +204,26 @@ f16d_status f16d_lua_set_param(f16d_lua *e, const char *name, const char *value)
     return reg_set_str(e, L_REG_PARAMS, name, value, 1);
 }
 
+static int param_used(lua_State *L)
+{
+    const char *name = (const char *)lua_touserdata(L, 1);
+    lua_getfield(L, LUA_REGISTRYINDEX, L_REG_PARAMS_USED);
+    lua_pushboolean(L, lua_istable(L, -1) && lua_getfield(L, -1, name) != LUA_TNIL);
+    return 1;
+}
+
+int f16d_lua_param_used(f16d_lua *e, const char *name)
+{
+    if (!e || !name)
+        return 0;
+    lua_State *L = e->L;
+    lua_pushcfunction(L, param_used);
+    lua_pushlightuserdata(L, (void *)(uintptr_t)name); /* pushed as a string under pcall */
+    int used = lua_pcall(L, 1, 1, 0) == LUA_OK && lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    return used;
+}
+
 f16d_status f16d_lua_set_seed(f16d_lua *e, uint64_t seed)
 {
     if (!e)

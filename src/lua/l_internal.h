@@ -23,6 +23,7 @@
 /* Registry keys (plain strings: the module may be loaded into a stock lua). */
 #define L_REG_HEALTHY "f16damage.healthy"   /* true: the healthy comparison run */
 #define L_REG_PARAMS "f16damage.params"     /* table name -> value (--set) */
+#define L_REG_PARAMS_USED "f16damage.params_used" /* name -> true once param() read it */
 #define L_REG_SEED "f16damage.seed"         /* integer scenario seed */
 #define L_REG_DT "f16damage.dt_override"    /* number, > 0 to override dt */
 #define L_REG_ENGINE "f16damage.engine"     /* light userdata: the engine's interrupt flag */

@@ -60,6 +60,11 @@ static int l_param(lua_State *L)
 {
     luaL_checkstring(L, 1);
     lua_settop(L, 2);
+    luaL_getsubtable(L, LUA_REGISTRYINDEX, L_REG_PARAMS_USED); /* for f16d_lua_param_used */
+    lua_pushvalue(L, 1);
+    lua_pushboolean(L, 1);
+    lua_rawset(L, -3);
+    lua_settop(L, 2);
     if (lua_getfield(L, LUA_REGISTRYINDEX, L_REG_PARAMS) != LUA_TTABLE) {
         lua_pushvalue(L, 2);
         return 1;

@@ -1,6 +1,7 @@
 # Fixes from the acceptance review: expectations evaluated in a streaming
 # way (flat memory whatever until_s; the healthy reference of
-# bit_identical_until run only up to its t); --dt/--until validated.
+# bit_identical_until run only up to its t); --dt/--until validated;
+# unused --set parameters reported.
 . "$(dirname "$0")/lib.sh"
 cd "$SRC" || exit 1
 
@@ -28,5 +29,17 @@ for bad in "--dt 0" "--dt 5" "--dt -0.01" "--until 0" "--until -1"; do
 done
 [ ! -e "$WORK/bad" ] || fail "a rejected option still wrote outputs"
 expect_rc 0 "$F16DAMAGE" run $P --dt 1 --until 2 --quiet --no-plot --out "$WORK/dt1"
+
+# --set of a parameter the scenario never reads: a warning on stderr (even
+# under --quiet), exit code unchanged; a parameter it reads: no warning
+expect_rc 0 "$F16DAMAGE" run $P --set nosuch=3 --quiet --no-plot --out "$WORK/set1"
+has "$WORK/err" "warning: parameter 'nosuch' was not used by the scenario"
+S=scenarios/sas_recovery.lua   # the README's example: gain scales the SAS gains
+expect_rc 0 "$F16DAMAGE" run $S --until 40 --set gain=1.5 --set typo_gain=2 --quiet --no-plot --out "$WORK/set2"
+hasnt "$WORK/err" "parameter 'gain'"
+has "$WORK/err" "parameter 'typo_gain' was not used"
+expect_rc 0 "$F16DAMAGE" run $S --until 40 --quiet --no-plot --out "$WORK/set3"
+cmp -s "$WORK/set2/sas_recovery.csv" "$WORK/set3/sas_recovery.csv" && fail "--set gain=1.5 changed nothing"
+grep -qF -- "--set gain=1.5" README.md || fail "README example changed: update this test"
 
 finish
