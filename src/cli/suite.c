@@ -257,6 +257,10 @@ int cli_test(int argc, char **argv)
             rc = CLI_FAULT;
         }
     }
+    if (rc == CLI_OK && files.n == 0) { /* a CI typo must not pass as "1..0" */
+        cli_error("test", "no scenario file (*.lua) in %s%s", pos[0], npos > 1 ? " ..." : "");
+        rc = CLI_USAGE;
+    }
     free(pos);
     if (rc == CLI_OK) {
         qsort(files.items, files.n, sizeof *files.items, cmp_str);
@@ -270,6 +274,12 @@ int cli_test(int argc, char **argv)
             files.items[w++] = files.items[i];
         }
         files.n = w;
+        if (files.n == 0) {
+            cli_error("test", "no scenario matches --filter '%s'", filter ? filter : "");
+            rc = CLI_USAGE;
+        }
+    }
+    if (rc == CLI_OK) {
         plan.files = (const char *const *)files.items;
         plan.n_files = files.n;
         plan.junit_path = junit;

@@ -1,7 +1,7 @@
 # Fixes from the acceptance review: expectations evaluated in a streaming
 # way (flat memory whatever until_s; the healthy reference of
 # bit_identical_until run only up to its t); --dt/--until validated;
-# unused --set parameters reported.
+# unused --set parameters reported; test --filter matching nothing fails.
 . "$(dirname "$0")/lib.sh"
 cd "$SRC" || exit 1
 
@@ -41,5 +41,16 @@ has "$WORK/err" "parameter 'typo_gain' was not used"
 expect_rc 0 "$F16DAMAGE" run $S --until 40 --quiet --no-plot --out "$WORK/set3"
 cmp -s "$WORK/set2/sas_recovery.csv" "$WORK/set3/sas_recovery.csv" && fail "--set gain=1.5 changed nothing"
 grep -qF -- "--set gain=1.5" README.md || fail "README example changed: update this test"
+
+# test: a --filter that matches nothing, or paths with no scenario file,
+# is bad usage (exit 2), not an empty passing suite ("1..0")
+expect_rc 2 "$F16DAMAGE" test scenarios --filter no_such_scenario
+has "$WORK/err" "no scenario matches --filter 'no_such_scenario'"
+hasnt "$WORK/out" "1..0"
+mkdir -p "$WORK/empty"
+expect_rc 2 "$F16DAMAGE" test "$WORK/empty"
+has "$WORK/err" "no scenario file (*.lua) in"
+expect_rc 0 "$F16DAMAGE" test scenarios --filter default --jobs 1 --tap
+has "$WORK/out" "1..1"
 
 finish
