@@ -268,8 +268,9 @@ static int eval_input(f16d_lua *eng, const char *input)
         code = malloc(n);
         if (!code)
             return 0;
-        /* Newlines keep a trailing comment from swallowing the ')'. */
-        snprintf(code, n, "%s(\n%s\n)", SHOW_FN, input);
+        /* The newline keeps a trailing comment from swallowing the ')';
+         * none before the input, so errors report its own line numbers. */
+        snprintf(code, n, "%s(%s\n)", SHOW_FN, input);
     }
     char *text = NULL;
     int incomplete = 0;
