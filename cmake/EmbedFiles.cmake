@@ -16,6 +16,11 @@ string(APPEND text "static const unsigned char geometry_bytes[] = ${geo};\n")
 string(APPEND text "const char *const f16d_embedded_geometry_json = (const char *)geometry_bytes;\n")
 string(APPEND text "const size_t f16d_embedded_geometry_json_len = ${geo_LEN};\n\n")
 
+hex_array(${DEFAULT_SCENARIO} dflt)
+string(APPEND text "static const unsigned char default_scenario_bytes[] = ${dflt};\n")
+string(APPEND text "const char *const f16d_embedded_default_scenario = (const char *)default_scenario_bytes;\n")
+string(APPEND text "const size_t f16d_embedded_default_scenario_len = ${dflt_LEN};\n\n")
+
 set(entries "")
 set(i 0)
 foreach(f ${LUA_FILES})

@@ -7,7 +7,8 @@
  * the next step boundary; the engine leaves "*.incomplete" files, never a
  * complete-looking one, and we say where the run stopped (the engine's
  * "interrupted at t = X s"). Envelope warnings are printed to stderr.
- * `f16damage` alone runs scenarios/default.lua the same way.
+ * `f16damage` alone runs scenarios/default.lua the same way (the copy built
+ * into the binary when there is no such file in the working directory).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -23,6 +24,7 @@
 #include "cli/options.h"
 #include "cli/run_output.h"
 #include "cli/scenario_adapter.h"
+#include "embedded.h"
 #include "io/atomic_file.h"
 
 #define DEFAULT_SCENARIO "scenarios/default.lua"
@@ -84,6 +86,7 @@ typedef struct run_args {
     int instr_seen, mem_seen;
     const char *envelope;
     const char *path; /* the scenario being run, for messages */
+    const char *builtin_text; /* the built-in default scenario's text, or NULL */
 } run_args;
 
 /* Envelope warnings, one line each on stderr (not under --quiet). */
@@ -95,7 +98,7 @@ static void print_warning(void *user, const char *msg)
 static int run_file(const char *cmdname, const char *path, run_args *a)
 {
     struct stat sb;
-    if (stat(path, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+    if (!a->builtin_text && (stat(path, &sb) != 0 || !S_ISREG(sb.st_mode))) {
         cli_error(cmdname, "%s: %s", path, stat(path, &sb) != 0 ? strerror(errno)
                                                                   : "not a regular file");
         return CLI_USAGE;
@@ -136,6 +139,7 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
     opt.csv_path = csv;
     opt.json_path = json;
     opt.evaluate = 1;
+    opt.source_text = a->builtin_text;
     if (scen_limits_from_args(cmdname, a->instructions, a->instr_seen, a->memory_mb,
                               a->mem_seen, a->envelope, &opt) != 0) {
         rc = CLI_USAGE;
@@ -313,11 +317,9 @@ static int run_main(int argc, char **argv, int default_scenario)
         a.until_s = 0;
     const char *path = npos ? pos[0] : DEFAULT_SCENARIO;
     if (!npos && access(path, R_OK) != 0) {
-        cli_error(NULL, "no default scenario: %s not found here (run from the source tree, "
-                  "or 'f16damage run FILE.lua'; see 'f16damage --help')", path);
-        free(pos);
-        cli_list_free(&a.sets);
-        return CLI_USAGE;
+        /* outside the source tree: the copy compiled into the binary */
+        a.builtin_text = f16d_embedded_default_scenario;
+        path = "default.lua";
     }
     rc = run_file("run", path, &a);
     free(pos);

@@ -182,7 +182,13 @@ void scen_run_file(const char *path, const scen_options *opt, scen_outcome *out)
     }
     f16d_lua_set_warning_callback(eng, opt->warn, opt->warn_user);
     scen_current_engine = eng;
-    st = f16d_lua_load_file(eng, path);
+    if (opt->source_text) {
+        char chunk[512];
+        snprintf(chunk, sizeof chunk, "@%s", path);
+        st = f16d_lua_load_string(eng, opt->source_text, chunk);
+    } else {
+        st = f16d_lua_load_file(eng, path);
+    }
     if (st != F16D_OK) {
         fail(out, classify(st, f16d_lua_errmsg(eng)), f16d_lua_errmsg(eng));
     } else if (!f16d_lua_is_scenario(eng)) {

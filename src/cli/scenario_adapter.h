@@ -30,6 +30,7 @@ typedef struct scen_options {
     const char *envelope_policy;  /* "warn"/"stop"/"ignore" over the scenario's, or NULL */
     f16d_warning_callback warn;   /* envelope warnings, one line each, or NULL */
     void *warn_user;
+    const char *source_text;      /* run this text (named `path`) instead of reading the file */
 } scen_options;
 
 /* --instructions N and --memory-mb N (as parsed, seen flags) into opt;
