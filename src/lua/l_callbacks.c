@@ -147,6 +147,7 @@ static int m_on_step(lua_State *L)
     l_sim *s = l_sim_check(L, 1);
     if (!lua_isnil(L, 2))
         luaL_checktype(L, 2, LUA_TFUNCTION);
+    s->cmd_table_checked = NULL;
     return set_ref(L, &s->on_step_ref, 2);
 }
 
@@ -341,10 +342,41 @@ int l_callbacks_push_keys(lua_State *L)
 /* Reads the known keys of the command table at t (a plain table: raw
  * reads, other keys ignored) and applies them over the current commands.
  * keys_idx: the first of the pushed keys (l_callbacks_push_keys), or 0. */
+/* A misspelt command ("aileron" for "aileron_rad") must not be ignored:
+ * the keys of a returned table are checked the first time that table is
+ * seen (a controller that reuses its table pays once, not per step). */
+static void check_command_keys(lua_State *L, l_sim *s, int t)
+{
+    const void *tp = lua_topointer(L, t);
+    if (tp == s->cmd_table_checked)
+        return;
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        int known = 0;
+        if (lua_type(L, -2) == LUA_TSTRING) {
+            const char *k = lua_tostring(L, -2);
+            for (int i = 0; i < L_CMD_KEYS && !known; i++)
+                known = strcmp(k, cmd_names[i]) == 0;
+            if (!known)
+                l_callback_error(L, s->on_step_ref,
+                                 "on_step returned an unknown command '%s' (throttle, "
+                                 "elevator_rad, stab_left_rad, stab_right_rad, aileron_rad, "
+                                 "rudder_rad)",
+                                 k);
+        } else {
+            l_callback_error(L, s->on_step_ref, "on_step: commands must be named, got a %s key",
+                             luaL_typename(L, -2));
+        }
+        lua_pop(L, 1);
+    }
+    s->cmd_table_checked = tp;
+}
+
 static void apply_commands(lua_State *L, l_sim *s, int t, int keys_idx)
 {
     double v[L_CMD_KEYS];
     unsigned have = 0;
+    check_command_keys(L, s, t);
     int own = keys_idx == 0;
     if (own)
         keys_idx = l_callbacks_push_keys(L);

@@ -128,6 +128,7 @@ typedef struct l_sim {
     int has_ic;
 
     int on_step_ref, on_event_ref;
+    const void *cmd_table_checked; /* the on_step command table whose keys were checked */
     l_trigger *triggers;
     size_t n_triggers, cap_triggers;
     l_logic **logics;

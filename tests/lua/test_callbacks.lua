@@ -92,8 +92,9 @@ H.near(seen[1][2], 0.001, 1e-12, "read after write sees the write")
 H.near(seen[3][2], 0.001, 1e-12, "... every step")
 H.near(seen[2][1], 0.01, 1e-12, "time refreshed per step")
 H.eq(seen[3][3], seen[3][4], "view and sim.state agree")
--- elevator_rad sets both halves; an explicit half wins; other keys are ignored
-v1:on_step(function() return { elevator_rad = -0.03, stab_right_rad = -0.01, flaps = 1 } end)
+-- elevator_rad sets both halves; an explicit half wins (unknown keys are
+-- errors: test_on_step_commands.lua)
+v1:on_step(function() return { elevator_rad = -0.03, stab_right_rad = -0.01 } end)
 v1:step(1)
 H.eq(v1.controls.stab_left_rad, -0.03, "elevator_rad -> left half")
 H.eq(v1.controls.stab_right_rad, -0.01, "explicit right half wins")
