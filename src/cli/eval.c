@@ -13,6 +13,7 @@
 
 #include "cli/cli.h"
 #include "cli/options.h"
+#include "io/json_io.h"
 
 static const char *const state_keys[] = {
     "airspeed_mps", "alpha_rad", "beta_rad", "phi_rad", "theta_rad", "psi_rad", "p_rps",
@@ -23,21 +24,6 @@ static const char *const control_keys[] = {"throttle", "elevator_rad", "aileron_
 #define N_CONTROL_KEYS (sizeof control_keys / sizeof control_keys[0])
 static const char *const top_keys[] = {"state", "controls", "xcg"};
 
-/* Line and column of byte offset `off` in `text`, for parse errors. */
-static void line_col(const char *text, size_t off, int *line, int *col)
-{
-    *line = 1;
-    *col = 1;
-    for (size_t i = 0; i < off && text[i]; i++) {
-        if (text[i] == '\n') {
-            (*line)++;
-            *col = 1;
-        } else {
-            (*col)++;
-        }
-    }
-}
-
 static int in_list(const char *k, const char *const *list, size_t n)
 {
     for (size_t i = 0; i < n; i++)
@@ -46,8 +32,9 @@ static int in_list(const char *k, const char *const *list, size_t n)
     return 0;
 }
 
-/* Checks `obj` has exactly `keys` (no unknown, no duplicate), reads each
- * as a finite number into out[i]. Prints the error; returns 0 on success. */
+/* Checks `obj` has exactly `keys` (no unknown; duplicates were rejected by
+ * the parser), reads each as a finite number into out[i]. Prints the error;
+ * returns 0 on success. */
 static int read_numbers(const char *file, const char *where, const cJSON *obj,
                         const char *const *keys, size_t n, double *out)
 {
@@ -61,11 +48,6 @@ static int read_numbers(const char *file, const char *where, const cJSON *obj,
             cli_error("eval", "%s: %s: unknown key '%s'", file, where, it->string);
             return -1;
         }
-        for (const cJSON *jt = it->next; jt; jt = jt->next)
-            if (strcmp(jt->string, it->string) == 0) {
-                cli_error("eval", "%s: %s: duplicate key '%s'", file, where, it->string);
-                return -1;
-            }
     }
     for (size_t i = 0; i < n; i++) {
         const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, keys[i]);
@@ -116,16 +98,11 @@ int cli_eval(int argc, char **argv)
         cli_error("eval", "%s", err);
         return CLI_USAGE;
     }
-    const char *end = NULL;
-    cJSON *root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1); /* +1: the NUL, see cJSON */
-    if (!root) {
-        int line, col;
-        size_t off = end ? (size_t)(end - text) : 0;
-        const char *ep = cJSON_GetErrorPtr();
-        if (ep && ep >= text && ep <= text + len)
-            off = (size_t)(ep - text);
-        line_col(text, off, &line, &col);
-        cli_error("eval", "%s:%d:%d: invalid JSON", file, line, col);
+    /* the library's parser: line:col on syntax errors, and duplicate keys,
+     * invalid UTF-8 and trailing text rejected like every other loader */
+    cJSON *root = NULL;
+    if (f16d_json_parse(text, len, file, &root, err, sizeof err) != F16D_OK) {
+        cli_error("eval", "%s", err);
         free(text);
         return CLI_USAGE;
     }
