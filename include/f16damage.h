@@ -297,6 +297,9 @@ typedef f16d_status (*f16d_control_logic_fn)(void *user, double t_s, int channel
 
 /** A damage handle for `aircraft` (copied: the aircraft may be freed after). */
 F16D_API f16d_status f16d_damage_new(f16d_damage **out, const f16d_aircraft *aircraft);
+/** The heap memory the handle holds now (its profile, queues, log and
+ *  failure list included): what a host with a memory limit counts. */
+F16D_API size_t f16d_damage_memory_bytes(const f16d_damage *damage);
 F16D_API void f16d_damage_free(f16d_damage *damage);
 F16D_API const char *f16d_damage_errmsg(const f16d_damage *damage);
 F16D_API f16d_status f16d_damage_set_physics(f16d_damage *damage, f16d_physics physics);
@@ -323,6 +326,11 @@ F16D_API f16d_status f16d_damage_parse_profile(f16d_damage *damage, const char *
                                                const char *source_name);
 /** Writes the profile JSON atomically; on failure the message names the path. */
 F16D_API f16d_status f16d_damage_save_profile(f16d_damage *damage, const char *path);
+/** The same for `path` relative to the folder `root`, following no
+ *  symbolic link below root (a sandbox's output folder); root NULL is
+ *  f16d_damage_save_profile. */
+F16D_API f16d_status f16d_damage_save_profile_in(f16d_damage *damage, const char *root,
+                                                 const char *path);
 /** The profile as a JSON text (caller frees with f16d_free). */
 F16D_API f16d_status f16d_damage_profile_json(const f16d_damage *damage, char **json_out);
 /** Replaces the profile with a named preset (see f16d_preset_name). */
@@ -493,11 +501,16 @@ typedef struct f16d_sim_config {
 F16D_API void f16d_sim_config_default(f16d_sim_config *cfg);
 
 /* --- lifecycle --- */
+/** Checks a configuration as f16d_sim_new does; on failure msg (may be
+ *  NULL) names the field and its value ("xcg nan outside [0, 1] ..."). */
+F16D_API f16d_status f16d_sim_config_validate(const f16d_sim_config *cfg, char *msg, size_t n);
 F16D_API f16d_status f16d_sim_new(f16d_sim **out, const f16d_sim_config *cfg);
 F16D_API void f16d_sim_free(f16d_sim *sim);
 F16D_API const char *f16d_sim_errmsg(const f16d_sim *sim);
 /** The sim's damage handle (owned by the sim). */
 F16D_API f16d_damage *f16d_sim_damage(f16d_sim *sim);
+/** The heap memory the sim holds now, its damage handle included. */
+F16D_API size_t f16d_sim_memory_bytes(const f16d_sim *sim);
 F16D_API f16d_status f16d_sim_config_get(const f16d_sim *sim, f16d_sim_config *out);
 
 /* --- configuration (between steps) --- */
@@ -566,8 +579,14 @@ F16D_API const char *f16d_sim_warning(const f16d_sim *sim, size_t i);
 /* --- stepping --- */
 /** n steps of dt: update damage for (t, t+dt], map controls, integrate. */
 F16D_API f16d_status f16d_sim_step(f16d_sim *sim, uint64_t n);
-/** Steps until time >= t_end_s (whole steps). */
+/** Steps until time >= t_end_s (whole steps; f16d_sim_steps_until's count). */
 F16D_API f16d_status f16d_sim_run_until(f16d_sim *sim, double t_end_s);
+/** The whole steps from now to t_end_s (an end within 1e-9 step of a step
+ *  time counts as that time). F16D_E_INVALID_ARG, with a message naming the
+ *  values, when t_end_s is not finite, lies before now, or needs more than
+ *  2^53 steps (e.g. an end of 1e300 s, or dt = 1e-300 s): never a count that
+ *  wrapped or a silent 0. */
+F16D_API f16d_status f16d_sim_steps_until(f16d_sim *sim, double t_end_s, uint64_t *n_out);
 
 /** Why the last f16d_sim_step or f16d_sim_run_until call ended. */
 typedef struct f16d_stop {
@@ -1076,6 +1095,9 @@ typedef struct f16d_recorder_config {
     uint64_t seed;                 /* written into the summary; default 1 */
     const char *version_key;       /* one more version in the summary ("lua_version") */
     const char *version_value;     /*   and its value; NULL = none */
+    const char *output_root;       /* non-NULL: csv_path and summary_path are relative to this
+                                      folder, and no symbolic link below it is followed (the
+                                      sandbox's outputs); NULL: the paths as given */
 } f16d_recorder_config;
 
 F16D_API void f16d_recorder_config_default(f16d_recorder_config *cfg);
@@ -1093,6 +1115,8 @@ F16D_API f16d_status f16d_recorder_new(f16d_recorder **out, f16d_sim *sim,
  *  ("run stopped"). */
 F16D_API void f16d_recorder_free(f16d_recorder *rec);
 F16D_API const char *f16d_recorder_errmsg(const f16d_recorder *rec);
+/** The heap memory the recorder holds now (its CSV buffer included). */
+F16D_API size_t f16d_recorder_memory_bytes(const f16d_recorder *rec);
 /** Columns: sim/time-sec, then the configured (or default) properties. */
 F16D_API size_t f16d_recorder_column_count(const f16d_recorder *rec);
 F16D_API f16d_status f16d_recorder_column(const f16d_recorder *rec, size_t i,

@@ -85,15 +85,17 @@ f16d_status f16di_ctl_map(const f16d_ctl_entry *ctl, size_t n_ctl, f16d_physics 
         if (n == 3)
             shared[0] = 1;
     }
+    /* Each entry is copied before its function runs (the caller keeps the
+     * list from changing while it is mapped: in_map). */
     for (i = 0; i < n_ctl; i++) {
-        const f16d_ctl_entry *e = &ctl[i];
-        int ch = f16di_surface_channel(e->surface, n);
+        const f16d_ctl_entry e = ctl[i];
+        int ch = f16di_surface_channel(e.surface, n);
         /* The second surface of a shared channel (right half) goes to half[]. */
-        int second = e->surface == SURF_STAB_RIGHT || e->surface == SURF_AILERON_RIGHT;
+        int second = e.surface == SURF_STAB_RIGHT || e.surface == SURF_AILERON_RIGHT;
         double *v = split && shared[ch] && second ? &half[ch] : &u[ch];
-        f16d_status st = apply_entry(e, t_s, ch, *v, v);
+        f16d_status st = apply_entry(&e, t_s, ch, *v, v);
         if (st != F16D_OK) {
-            *failed_surface = e->surface;
+            *failed_surface = e.surface;
             return st;
         }
     }
@@ -119,8 +121,12 @@ F16D_API f16d_status f16d_damage_map_controls(f16d_damage *damage, double t_s,
         if (!isfinite(u_cmd[i]))
             return f16di_dmg_fail(damage, F16D_E_INVALID_ARG,
                                  "map_controls: command %zu is %g", i, u_cmd[i]);
+    /* A scripted logic that adds or clears logic while the list is mapped
+     * is refused (in_map). */
+    damage->in_map++;
     st = f16di_ctl_map(damage->ctl, damage->n_ctl, damage->physics, t_s, u_cmd, n, u_eff,
                       &surface);
+    damage->in_map--;
     if (st != F16D_OK)
         return f16di_dmg_fail(damage, st, "control logic on '%s' failed at t = %g s (channel %d)",
                              f16d_surface_name(surface), t_s, f16di_surface_channel(surface, n));
@@ -166,6 +172,10 @@ F16D_API f16d_status f16d_damage_add_control_logic(f16d_damage *damage, const ch
         return f16di_dmg_fail(damage, F16D_E_UNKNOWN_NAME,
                              "control logic: unknown surface '%s'",
                              surface != NULL ? surface : "(null)");
+    if (damage->in_map)
+        return f16di_dmg_fail(damage, F16D_E_STATE,
+                             "control logic: not added from a control logic function (the "
+                             "controls are being mapped)");
     if (damage->inert)
         return F16D_OK; /* checked, not added */
     {
@@ -189,9 +199,9 @@ F16D_API void f16d_damage_clear_control_logic(f16d_damage *damage)
     size_t i, j = 0;
     if (damage == NULL)
         return;
-    if (damage->in_update) {
+    if (damage->in_update || damage->in_map) {
         (void)f16di_dmg_fail(damage, F16D_E_STATE,
-                            "clear_control_logic: not allowed from an event callback");
+                            "clear_control_logic: not allowed from a callback");
         return;
     }
     /* Keeps the built-in failures, in their order. */
