@@ -7,7 +7,10 @@
  * libedit, no prompts then). Results are printed readably by a small Lua
  * pretty printer (tables sorted and nested, sims through __tostring).
  * Ctrl-C during an evaluation interrupts it (e.g. a long sim:run) and the
- * session goes on; at the prompt it ends the session, as in lua.c.
+ * session goes on; at the prompt it cancels the input being typed (the
+ * lines of an unfinished statement too), as in bash and Python, and the
+ * session and its history go on. Errors name the input's own line: each
+ * input is compiled as if it stood at its line of the session (stdin:7).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <editline/readline.h>
@@ -86,6 +89,7 @@ static const char help_text[] =
     "Commands: .help  this text;  .quit  end the session (or Ctrl-D).\n";
 
 static f16d_lua *volatile repl_engine = NULL;
+static volatile sig_atomic_t prompt_interrupted = 0;
 
 static void on_sigint(int sig)
 {
@@ -93,6 +97,14 @@ static void on_sigint(int sig)
     f16d_lua *e = repl_engine;
     if (e)
         f16d_lua_interrupt(e);
+}
+
+/* Ctrl-C at the prompt: readline returns (the read is interrupted: the
+ * handler is installed without SA_RESTART) and the input is dropped. */
+static void on_prompt_sigint(int sig)
+{
+    (void)sig;
+    prompt_interrupted = 1;
 }
 
 /* --------------------------------------------------- line input */
@@ -257,17 +269,28 @@ static int is_expression(lua_State *L, const char *code)
     return ok;
 }
 
-/* Evaluates one complete input; returns 1 if more lines are needed. */
-static int eval_input(f16d_lua *eng, const char *input)
+/* Evaluates one complete input that starts at line `line` of the session
+ * (1 = the first); returns 1 if more lines are needed. */
+static int eval_input(f16d_lua *eng, const char *input_text, unsigned long line)
 {
     lua_State *L = f16d_lua_state(eng);
     char *code = NULL;
+    /* line - 1 newlines first: the chunk's line numbers are the session's,
+     * so an error in it says stdin:LINE of the line that has it */
+    size_t pad = line > 1 ? (size_t)(line - 1) : 0, len = strlen(input_text);
+    char *input = malloc(pad + len + 1);
+    if (!input)
+        return 0;
+    memset(input, '\n', pad);
+    memcpy(input + pad, input_text, len + 1);
     int expr = is_expression(L, input);
     if (expr) {
         size_t n = strlen(input) + sizeof SHOW_FN + 8;
         code = malloc(n);
-        if (!code)
+        if (!code) {
+            free(input);
             return 0;
+        }
         /* The newline keeps a trailing comment from swallowing the ')';
          * none before the input, so errors report its own line numbers. */
         snprintf(code, n, "%s(%s\n)", SHOW_FN, input);
@@ -278,6 +301,7 @@ static int eval_input(f16d_lua *eng, const char *input)
     f16d_status st = f16d_lua_repl_eval(eng, code ? code : input, &text, &incomplete);
     repl_engine = NULL;
     free(code);
+    free(input);
     if (st == F16D_E_PARSE && incomplete)
         return 1;
     if (st != F16D_OK) {
@@ -343,17 +367,34 @@ int cli_repl(int argc, char **argv)
         printf("f16damage %s REPL (%s). .help for help, Ctrl-D to quit.\n", f16d_version(),
                LUA_RELEASE);
     }
-    struct sigaction sa, old_sa;
+    struct sigaction sa, old_sa, prompt_sa, old_prompt_sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_sigint;
     sigemptyset(&sa.sa_mask);
+    prompt_sa = sa;
+    prompt_sa.sa_handler = on_prompt_sigint; /* no SA_RESTART: the read returns */
 
     char *pending = NULL;
+    unsigned long lineno = 0, start = 0; /* lines read; the first of the pending input */
     for (;;) {
+        prompt_interrupted = 0;
+        if (interactive)
+            sigaction(SIGINT, &prompt_sa, &old_prompt_sa);
         char *line = read_line(pending ? ">> " : "> ");
+        if (interactive)
+            sigaction(SIGINT, &old_prompt_sa, NULL);
+        if (!line && prompt_interrupted) { /* Ctrl-C: drop the input, go on */
+            fputs("^C\n", stdout);
+            fflush(stdout);
+            free(pending);
+            pending = NULL;
+            continue;
+        }
         if (!line)
             break;
+        lineno++;
         if (!pending) {
+            start = lineno;
             const char *t = line + strspn(line, " \t");
             if (strcmp(t, ".help") == 0 || strcmp(t, "help") == 0) {
                 save_line(line);
@@ -382,7 +423,7 @@ int cli_repl(int argc, char **argv)
         free(pending);
         pending = NULL;
         sigaction(SIGINT, &sa, &old_sa);
-        int more = eval_input(eng, input);
+        int more = eval_input(eng, input, start);
         sigaction(SIGINT, &old_sa, NULL);
         if (more)
             pending = input;

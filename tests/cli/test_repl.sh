@@ -29,11 +29,16 @@ printf 'x = 1\nx + 1\n' | "$F16DAMAGE" repl > "$WORK/out2" 2>&1 || fail "clean p
 has "$WORK/out2" "2"
 printf 'function f()\n' | "$F16DAMAGE" repl > /dev/null 2> "$WORK/err3"
 [ $? -eq 2 ] || fail "input ending inside a statement: want exit 2"
-# an expression's errors carry its own line numbers (it is wrapped as
-# SHOW(<input>\n), no newline before it); a trailing comment still works
-printf 'nil + 1\nmath.abs(\n nil + 1)\n1 + 1 -- a comment\n' | "$F16DAMAGE" repl > "$WORK/out4" 2> "$WORK/err4"
+# an error names its line of the input (each input is compiled as if it
+# stood at its line: the second error is on line 4 of the session, the
+# third inside a function defined on lines 6-8 and called on line 9); a
+# blank line counts; a trailing comment still works
+printf 'nil + 1\n\nmath.abs(\n nil + 1)\n1 + 1 -- a comment\nfunction f()\n  error("in f")\nend\nf()\n' |
+  "$F16DAMAGE" repl > "$WORK/out4" 2> "$WORK/err4"
 has "$WORK/err4" "stdin:1: attempt to perform arithmetic on a nil value"
-has "$WORK/err4" "stdin:2: attempt to perform arithmetic on a nil value"
-hasnt "$WORK/err4" "stdin:3:"
+has "$WORK/err4" "stdin:4: attempt to perform arithmetic on a nil value"
+has "$WORK/err4" "stdin:7: in f"
+has "$WORK/err4" "stdin:9: in main chunk"
+hasnt "$WORK/err4" "stdin:2:"
 has "$WORK/out4" "2"
 finish

@@ -1,8 +1,10 @@
 #!/bin/sh
 # repl_tty.sh F16DAMAGE WORKDIR — the REPL on a real terminal (tmux): tab
 # completion of a method and of a property path, line editing history in
-# $HOME/.f16damage_history, and Ctrl-C interrupting a long sim:run without
-# ending the session. Skips (exit 77) when tmux is not installed (setup.sh
+# $HOME/.f16damage_history, Ctrl-C interrupting a long sim:run without
+# ending the session, and Ctrl-C at the prompt cancelling the input being
+# typed (an unfinished statement too) while the session and its history
+# go on. Skips (exit 77) when tmux is not installed (setup.sh
 # installs it), fails then under CI (F16D_REQUIRE_CHECKERS=1).
 set -eu
 bin=$1 work=$2
@@ -44,7 +46,18 @@ t send-keys -t r C-c
 wait_for 'interrupted'
 t send-keys -t r 'print("still " .. "here")' Enter
 wait_for '^still here'
+# Ctrl-C at the prompt: a statement left open over two lines, then half a
+# line, is dropped ('^C'); the next input runs and half() was never defined
+t send-keys -t r 'function half()' Enter
+wait_for '^>>'
+t send-keys -t r 'local x = '
+t send-keys -t r C-c
+wait_for 'local x = \^C'
+t send-keys -t r 'print("after ctrl-c:", half == nil)' Enter
+wait_for '^after ctrl-c: *true'
 t send-keys -t r C-d
 sleep 0.5
 grep -q 'still' "$work/home/.f16damage_history" || { echo "no history written" >&2; exit 1; }
+grep -q 'half == nil\|half.040==.040nil' "$work/home/.f16damage_history" ||
+  { echo "the history lost the input after Ctrl-C at the prompt" >&2; exit 1; }
 echo "repl on a terminal: ok"
