@@ -1,7 +1,9 @@
 /*
  * svg.c — SVG time-history plot (see svg.h). Layout: a title line, then
  * panels stacked vertically, each with a frame, "nice" y ticks, a legend,
- * and the time axis labelled under the last panel.
+ * the time axis labelled under the last panel, and under it the legend of
+ * the markers: one numbered line per distinct marker time, the number also
+ * at the top of the marker's line in the first panel.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "io/svg.h"
@@ -17,9 +19,11 @@
 #define MARGIN_TOP 36.0
 #define PANEL_GAP 22.0
 #define MARGIN_BOTTOM 40.0
+#define LEGEND_LINE 14.0
 
 static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                                       "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+static const char *const marker_class[] = {"event", "envelope", "ground"};
 
 void f16di_xml_escape(FILE *fp, const char *s)
 {
@@ -146,7 +150,29 @@ static void panel_range(const f16d_svg_plot *pl, size_t panel, double *lo, doubl
     *hi = b;
 }
 
-static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame *f, int last)
+/* The markers in time order (order[]) and their tags: markers at one time
+ * share a tag, numbered from 1 in time order; returns the tag count. */
+static size_t tag_markers(const f16d_svg_plot *pl, size_t *order, size_t *tag)
+{
+    size_t n = pl->n_markers, tags = 0;
+    for (size_t i = 0; i < n; i++) { /* insertion sort: stable, few markers */
+        size_t j = i;
+        while (j > 0 && pl->markers[order[j - 1]].t_s > pl->markers[i].t_s) {
+            order[j] = order[j - 1];
+            j--;
+        }
+        order[j] = i;
+    }
+    for (size_t k = 0; k < n; k++) {
+        size_t i = order[k];
+        int same = k > 0 && fabs(pl->markers[i].t_s - pl->markers[order[k - 1]].t_s) <= 1e-9;
+        tag[i] = same ? tag[order[k - 1]] : ++tags;
+    }
+    return tags;
+}
+
+static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame *f, int last,
+                       const size_t *tag)
 {
     fputs("<g class=\"panel\" data-panel=\"", fp);
     f16di_xml_escape(fp, pl->panels[p]);
@@ -180,11 +206,17 @@ static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame 
         const char *color = palette[legend % (sizeof palette / sizeof palette[0])];
         fprintf(fp, "<polyline class=\"series\" data-series=\"");
         f16di_xml_escape(fp, s->name);
-        fprintf(fp, "\" fill=\"none\" stroke=\"%s\" stroke-width=\"1.3\" points=\"", color);
+        fprintf(fp, "\" fill=\"none\" stroke=\"%s\" stroke-width=\"1.3\"%s points=\"", color,
+                s->dashed ? " stroke-dasharray=\"6,3\"" : "");
         emit_points(fp, pl, s, f);
         fputs("\"/>\n", fp);
+        double ly = f->y0 + 14 + 15.0 * (double)legend;
+        if (s->dashed) /* the legend shows the dash */
+            fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
+                        "stroke-width=\"1.3\" stroke-dasharray=\"6,3\"/>\n",
+                    f->x0 + f->w + 10, ly - 4, f->x0 + f->w + 28, ly - 4, color);
         fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" fill=\"%s\" class=\"legend\">",
-                f->x0 + f->w + 10, f->y0 + 14 + 15.0 * (double)legend, color);
+                f->x0 + f->w + (s->dashed ? 32 : 10), ly, color);
         f16di_xml_escape(fp, s->name);
         fputs("</text>\n", fp);
         legend++;
@@ -194,14 +226,22 @@ static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame 
         if (!(t >= f->t0 && t <= f->t1))
             continue;
         double x = px_x(f, t);
-        fprintf(fp, "<line class=\"event\" data-time-s=\"%g\" x1=\"%.1f\" y1=\"%.1f\" "
-                    "x2=\"%.1f\" y2=\"%.1f\"><title>", t, x, f->y0, x, f->y0 + f->h);
-        fprintf(fp, "t = %g s", t);
+        unsigned kind = (unsigned)pl->markers[m].kind < 3u ? (unsigned)pl->markers[m].kind : 0u;
+        fprintf(fp, "<line class=\"%s\" data-time-s=\"%g\" x1=\"%.1f\" y1=\"%.1f\" "
+                    "x2=\"%.1f\" y2=\"%.1f\"><title>",
+                marker_class[kind], t, x, f->y0, x, f->y0 + f->h);
+        fprintf(fp, "%zu: t = %g s", tag[m], t);
         if (pl->markers[m].label && *pl->markers[m].label) {
             fputs(": ", fp);
             f16di_xml_escape(fp, pl->markers[m].label);
         }
         fputs("</title></line>\n", fp);
+        if (p == 0) /* the tag at the top of the first panel, inside the frame */
+            fprintf(fp,
+                    "<text class=\"tag %s\" data-tag=\"%zu\" x=\"%.1f\" y=\"%.1f\"%s>%zu</text>\n",
+                    marker_class[kind], tag[m], x + (x > f->x0 + f->w - 20 ? -2.0 : 2.0),
+                    f->y0 + 10 + 10.0 * (double)kind,
+                    x > f->x0 + f->w - 20 ? " text-anchor=\"end\"" : "", tag[m]);
     }
     fputs("</g>\n", fp);
 }
@@ -222,9 +262,19 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
             return F16D_E_INVALID_ARG;
         }
     }
+    size_t *order = pl->n_markers ? calloc(2 * pl->n_markers, sizeof *order) : NULL;
+    if (pl->n_markers && !order) {
+        if (err && err_len)
+            snprintf(err, err_len, "svg: out of memory");
+        return F16D_E_NOMEM;
+    }
+    size_t *tag = order ? order + pl->n_markers : NULL;
+    size_t n_tags = order ? tag_markers(pl, order, tag) : 0;
     double width = pl->width_px > 0 ? pl->width_px : 960;
     double ph = pl->panel_height_px > 0 ? pl->panel_height_px : 150;
-    double height = MARGIN_TOP + (double)pl->n_panels * (ph + PANEL_GAP) + MARGIN_BOTTOM;
+    double legend_h = (double)n_tags * LEGEND_LINE + (pl->note ? LEGEND_LINE : 0.0);
+    double height =
+        MARGIN_TOP + (double)pl->n_panels * (ph + PANEL_GAP) + MARGIN_BOTTOM + legend_h;
     double t0 = pl->n ? value_at(pl->t, pl->t_stride, 0) : 0.0;
     double t1 = pl->n ? value_at(pl->t, pl->t_stride, pl->n - 1) : 1.0;
     if (!(t1 > t0))
@@ -236,7 +286,11 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
             width, height, width, height);
     fputs("<style>.grid{stroke:#e4e4e4;stroke-width:1}.ytick{text-anchor:end;fill:#555}"
           ".xtick{text-anchor:middle;fill:#555}.ptitle{font-weight:bold;fill:#333}"
-          ".event{stroke:#000;stroke-dasharray:4,3;stroke-width:1}</style>\n", fp);
+          "line.event{stroke:#000;stroke-dasharray:4,3;stroke-width:1}"
+          "line.envelope{stroke:#e67e00;stroke-dasharray:1,3;stroke-width:1.5}"
+          "line.ground{stroke:#8b0000;stroke-width:2}"
+          ".tag{font-size:10px;font-weight:bold}text.envelope{fill:#e67e00}"
+          "text.ground{fill:#8b0000}</style>\n", fp);
     fputs("<title>", fp);
     f16di_xml_escape(fp, pl->title ? pl->title : "f16damage time history");
     fputs("</title>\n<rect width=\"100%\" height=\"100%\" fill=\"#fafafa\"/>\n", fp);
@@ -247,10 +301,35 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
         frame f = {MARGIN_LEFT, MARGIN_TOP + (double)p * (ph + PANEL_GAP) + 8.0,
                    width - MARGIN_LEFT - MARGIN_RIGHT, ph - 8.0, t0, t1, 0, 0};
         panel_range(pl, p, &f.v0, &f.v1);
-        emit_panel(fp, pl, p, &f, p + 1 == pl->n_panels);
+        emit_panel(fp, pl, p, &f, p + 1 == pl->n_panels, tag);
     }
+    double axis_y = height - legend_h - 8;
     fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">time (s)</text>\n",
-            MARGIN_LEFT + (width - MARGIN_LEFT - MARGIN_RIGHT) / 2, height - 8);
+            MARGIN_LEFT + (width - MARGIN_LEFT - MARGIN_RIGHT) / 2, axis_y);
+    /* the markers' legend: one line per tag, every label at that time */
+    for (size_t k = 0, line = 0; k < pl->n_markers; k++) {
+        size_t i = order[k];
+        if (k > 0 && tag[i] == tag[order[k - 1]])
+            continue;
+        unsigned kind = (unsigned)pl->markers[i].kind < 3u ? (unsigned)pl->markers[i].kind : 0u;
+        fprintf(fp, "<text class=\"marker-label %s\" data-tag=\"%zu\" x=\"%.1f\" y=\"%.1f\">"
+                    "%zu  t = %g s: ",
+                marker_class[kind], tag[i], MARGIN_LEFT, axis_y + LEGEND_LINE * (double)++line,
+                tag[i], pl->markers[i].t_s);
+        for (size_t j = k; j < pl->n_markers && tag[order[j]] == tag[i]; j++) {
+            const char *lab = pl->markers[order[j]].label;
+            fputs(j > k ? "; " : "", fp);
+            f16di_xml_escape(fp, lab && *lab ? lab : marker_class[pl->markers[order[j]].kind % 3]);
+        }
+        fputs("</text>\n", fp);
+    }
+    if (pl->note) {
+        fprintf(fp, "<text class=\"note\" x=\"%.1f\" y=\"%.1f\" fill=\"#555\">", MARGIN_LEFT,
+                height - 8);
+        f16di_xml_escape(fp, pl->note);
+        fputs("</text>\n", fp);
+    }
+    free(order);
     fputs("</svg>\n", fp);
     if (ferror(fp)) {
         if (err && err_len)

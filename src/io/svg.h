@@ -1,13 +1,17 @@
 /*
  * svg.h — a self-contained SVG plot of time histories: a column of panels
- * sharing the time axis, one polyline per series, vertical markers (e.g.
- * damage events) across every panel. Written atomically (atomic_file.h).
+ * sharing the time axis, one polyline per series (solid or dashed, so a
+ * series drawn over another stays visible), vertical markers across every
+ * panel (damage events dashed, envelope exits dotted, the ground impact
+ * solid), each tagged with a number at the top of the first panel that a
+ * legend under the time axis explains. Written atomically (atomic_file.h).
  *
  * The output is well-formed XML (text escaped, no external references).
  * Each series is a <polyline class="series" data-series="NAME"> inside
- * <g class="panel" data-panel="TITLE">, each marker a <line class="event"
- * data-time-s="T"> with a <title> holding its label, so tests and tools can
- * find them. Long series are reduced to a min/max pair per pixel column,
+ * <g class="panel" data-panel="TITLE">, each marker a <line class="KIND"
+ * data-time-s="T"> (KIND: event, envelope, ground) with a <title> holding
+ * its label, each legend entry a <text class="marker-label"
+ * data-tag="N">, so tests and tools can find them. Long series are reduced to a min/max pair per pixel column,
  * which keeps spikes visible; non-finite values are left out of the line.
  * Library code: no printing, status returns.
  */
@@ -24,11 +28,19 @@ typedef struct f16d_svg_series {
     const double *y;   /* plot->n values, already in display units */
     size_t stride;     /* distance between consecutive values (0 = 1) */
     size_t panel;      /* index into plot->panels */
+    int dashed;        /* drawn dashed */
 } f16d_svg_series;
+
+typedef enum f16d_svg_marker_kind {
+    F16D_SVG_EVENT = 0, /* a damage event: dashed black */
+    F16D_SVG_ENVELOPE,  /* an envelope exit: dotted orange */
+    F16D_SVG_GROUND     /* the ground impact: solid dark red */
+} f16d_svg_marker_kind;
 
 typedef struct f16d_svg_marker {
     double t_s;
     const char *label; /* may be NULL */
+    f16d_svg_marker_kind kind;
 } f16d_svg_marker;
 
 typedef struct f16d_svg_plot {
@@ -44,6 +56,7 @@ typedef struct f16d_svg_plot {
     size_t n_markers;
     int width_px;                 /* 0 = 960 */
     int panel_height_px;          /* 0 = 150 */
+    const char *note;             /* a line under the legend, or NULL */
 } f16d_svg_plot;
 
 /* Writes the plot as an SVG document to a stream (no atomicity). */
