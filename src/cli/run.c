@@ -86,6 +86,7 @@ typedef struct run_args {
     double instructions, memory_mb;
     int instr_seen, mem_seen;
     const char *envelope;
+    const char *ground;  /* --ground over the scenario's sims, or NULL */
     const char *physics; /* --physics over the scenario's sims, or NULL */
     const char *path; /* the scenario being run, for messages */
     const char *builtin_text; /* the built-in default scenario's text, or NULL */
@@ -144,7 +145,8 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
     opt.source_text = a->builtin_text;
     opt.physics = a->physics;
     if (scen_limits_from_args(cmdname, a->instructions, a->instr_seen, a->memory_mb,
-                              a->mem_seen, a->envelope, &opt) != 0) {
+                              a->mem_seen, a->envelope, &opt) != 0 ||
+        scen_ground_from_arg(cmdname, a->ground, &opt) != 0) {
         rc = CLI_USAGE;
         goto out;
     }
@@ -280,6 +282,10 @@ static int run_main(int argc, char **argv, int default_scenario)
         {"--envelope", CLI_OPT_STRING, "POLICY",
          "validity envelope: warn (once per quantity), stop or ignore; overrides the scenario",
          &a.envelope, NULL},
+        {"--ground", CLI_OPT_STRING, "POLICY",
+         "at altitude <= 0: stop (default: the flight ends there, exit 0) or continue; "
+         "overrides the scenario",
+         &a.ground, NULL},
         {"--physics", CLI_OPT_STRING, "seed|consistent",
          "damage physics of every sim the scenario creates; overrides the scenario", &a.physics,
          NULL},

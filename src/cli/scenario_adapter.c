@@ -113,6 +113,16 @@ int scen_limits_from_args(const char *cmdname, double instructions, int instr_se
     return 0;
 }
 
+int scen_ground_from_arg(const char *cmdname, const char *ground, scen_options *opt)
+{
+    if (ground && strcmp(ground, "stop") != 0 && strcmp(ground, "continue") != 0) {
+        cli_error(cmdname, "--ground '%s': expected stop or continue", ground);
+        return -1;
+    }
+    opt->ground_policy = ground;
+    return 0;
+}
+
 static void fail(scen_outcome *out, scen_kind kind, const char *msg)
 {
     out->kind = kind;
@@ -176,6 +186,7 @@ void scen_run_file(const char *path, const scen_options *opt, scen_outcome *out)
         (opt->until_s > 0 && f16d_lua_set_until(eng, opt->until_s) != F16D_OK) ||
         f16d_lua_set_outputs(eng, opt->csv_path, opt->json_path) != F16D_OK ||
         f16d_lua_set_envelope_policy(eng, opt->envelope_policy) != F16D_OK ||
+        f16d_lua_set_ground_policy(eng, opt->ground_policy) != F16D_OK ||
         f16d_lua_set_physics(eng, opt->physics) != F16D_OK) {
         fail(out, SCEN_BAD_OPTION, f16d_lua_errmsg(eng));
         f16d_lua_free(eng);

@@ -29,6 +29,7 @@ typedef struct scen_options {
     int memory_given;
     const char *envelope_policy;  /* "warn"/"stop"/"ignore" over the scenario's, or NULL */
     const char *physics;          /* "seed"/"consistent" over the scenario's sims, or NULL */
+    const char *ground_policy;    /* "stop"/"continue" over the scenario's sims, or NULL */
     f16d_warning_callback warn;   /* envelope warnings, one line each, or NULL */
     void *warn_user;
     const char *source_text;      /* run this text (named `path`) instead of reading the file */
@@ -40,6 +41,10 @@ typedef struct scen_options {
 int scen_limits_from_args(const char *cmdname, double instructions, int instr_seen,
                           double memory_mb, int mem_seen, const char *envelope,
                           scen_options *opt);
+
+/* --ground POLICY checked into opt. Returns 0, or prints the error for
+ * cmdname and returns -1. */
+int scen_ground_from_arg(const char *cmdname, const char *ground, scen_options *opt);
 
 typedef enum scen_kind {
     SCEN_OK = 0,        /* ran to the end (expectations may have failed) */

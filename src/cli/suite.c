@@ -391,7 +391,7 @@ int cli_test(int argc, char **argv)
     const char *junit = NULL, *json = NULL, *shard = NULL, *filter = NULL;
     int tap = 0, jobs_seen = 0, list_only = 0, instr_seen = 0, mem_seen = 0;
     double instructions = 0, memory_mb = 0;
-    const char *envelope = NULL;
+    const char *envelope = NULL, *ground = NULL;
     cli_list sets = {NULL, 0};
     const cli_opt opts[] = {
         {"--jobs", CLI_OPT_UINT, "N", "worker processes (default: number of cores)", &jobs,
@@ -416,6 +416,9 @@ int cli_test(int argc, char **argv)
         {"--list", CLI_OPT_FLAG, NULL, "print this shard's cases and exit", &list_only, NULL},
         {"--envelope", CLI_OPT_STRING, "POLICY",
          "validity envelope of every scenario: warn, stop or ignore", &envelope, NULL},
+        {"--ground", CLI_OPT_STRING, "POLICY",
+         "at altitude <= 0: stop (the flight ends there) or continue; overrides the scenarios",
+         &ground, NULL},
         {"--instructions", CLI_OPT_NUMBER, "N",
          "Lua instruction budget per scenario (default 2e10; 0 = unlimited)", &instructions,
          &instr_seen},
@@ -453,7 +456,8 @@ int cli_test(int argc, char **argv)
     memset(&found, 0, sizeof found);
     rc = CLI_USAGE;
     if (scen_limits_from_args("test", instructions, instr_seen, memory_mb, mem_seen, envelope,
-                              &lim) != 0) {
+                              &lim) != 0 ||
+        scen_ground_from_arg("test", ground, &lim) != 0) {
         /* printed */
     } else if (jobs_seen && (jobs < 1 || jobs > 1024)) {
         cli_error("test", "--jobs %llu: expected 1..1024", (unsigned long long)jobs);
@@ -485,6 +489,7 @@ int cli_test(int argc, char **argv)
         plan.memory_limit_bytes = lim.memory_limit_bytes;
         plan.memory_given = lim.memory_given;
         plan.envelope_policy = lim.envelope_policy;
+        plan.ground_policy = lim.ground_policy;
         plan.sets = &sets;
         char **paths = malloc(found.n * sizeof *paths);
         if (!paths) {

@@ -125,6 +125,7 @@ static void child_main(const char *path, uint64_t seed, int res_fd)
         opt.memory_limit_bytes = g_plan->memory_limit_bytes;
         opt.memory_given = g_plan->memory_given;
         opt.envelope_policy = g_plan->envelope_policy;
+        opt.ground_policy = g_plan->ground_policy;
     }
     scen_outcome out;
     scen_run_file(path, &opt, &out);

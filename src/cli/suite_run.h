@@ -27,6 +27,7 @@ typedef struct suite_plan {
     size_t memory_limit_bytes;
     int memory_given;
     const char *envelope_policy;
+    const char *ground_policy; /* --ground, or NULL */
     const cli_list *sets; /* --set NAME=VALUE of every case (checked) */
 } suite_plan;
 
