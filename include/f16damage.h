@@ -441,7 +441,11 @@ F16D_API const char *f16d_surface_name(int surface);
 /** The name of names[0..n-1] nearest to the misspelt `name`, for "did you
  *  mean" messages: case-insensitive optimal string alignment distance
  *  (insertions, deletions, substitutions, swaps of adjacent characters) of
- *  at most 2 or a third of the length of `name`; NULL when none is near. */
+ *  at most 2 or a third of the length of `name`, a name also compared
+ *  without its unit suffix ("gama" finds "gamma_rad"), and a name that
+ *  begins with the other is near ("jammed" finds "jam"); of equally near
+ *  names the one closest in length, then the first; NULL when none is
+ *  near. */
 F16D_API const char *f16d_nearest_name(const char *name, const char *const *names, size_t n);
 
 /** Frees memory returned by the library (JSON texts). */

@@ -7,12 +7,16 @@
 -- (rad of surface per rad or rad/s); signs follow the Stevens & Lewis
 -- F-16 surface conventions (positive aileron rolls left, positive rudder
 -- yaws left, positive stab pitches down).
+local internal = select(2, ...)
 local M = {}
 
 local function clamp(x, lim) return x > lim and lim or (x < -lim and -lim or x) end
 
+local options = { "trim", "gain", "k_p", "k_phi", "k_r", "k_beta", "k_q", "k_theta", "theta_rad" }
+
 function M.sas(o)
   assert(type(o) == "table" and type(o.trim) == "table", "sas: {trim = trim_result.controls} required")
+  internal.check_keys(o, "sas", "option", options)
   local trim = o.trim
   local g = o.gain or 1 -- scales every gain
   local k_p, k_phi = g * (o.k_p or 0.6), g * (o.k_phi or 1.2)

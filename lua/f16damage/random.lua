@@ -3,6 +3,7 @@
 -- spec={...random_profile fields}, measure=fn(sim, summary) -> value}
 -- runs n sims whose profiles come from seeds seed, seed+1, ... (same seeds,
 -- same profiles on every machine) and returns the values and statistics.
+local internal = select(2, ...)
 local M = {}
 
 local function stats(values)
@@ -19,8 +20,11 @@ local function stats(values)
 end
 M.stats = stats
 
+local options = { "n", "seed", "setup", "until_s", "every", "spec", "measure" }
+
 function M.montecarlo(o)
   assert(type(o) == "table", "montecarlo: options table expected")
+  internal.check_keys(o, "montecarlo", "option", options)
   assert(type(o.setup) == "function", "montecarlo: setup(seed) -> sim required")
   assert(type(o.measure) == "function", "montecarlo: measure(sim, summary) -> number required")
   local n = o.n or 10

@@ -9,7 +9,8 @@
  * characters), and fewer edits than the candidate has characters. A
  * candidate is also compared without its unit suffix (what follows its
  * last '_' or '-'), so "gama" finds "gamma_rad" and "airspeed" finds
- * "airspeed_mps".
+ * "airspeed_mps"; and one name that begins with the other (three
+ * characters at least) is near too: "jammed" finds "jam".
  */
 #include <ctype.h>
 #include <stdio.h>
@@ -48,6 +49,15 @@ static size_t osa_distance(const char *a, const char *b, size_t m)
     return rows[(n + 1) % 3][m];
 }
 
+/* Nonzero when the first n characters of a and b agree, case aside. */
+static int same_start(const char *a, const char *b, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (tolower((unsigned char)a[i]) != tolower((unsigned char)b[i]))
+            return 0;
+    return 1;
+}
+
 F16D_API const char *f16d_nearest_name(const char *name, const char *const *names, size_t n)
 {
     if (!name || !names)
@@ -55,7 +65,7 @@ F16D_API const char *f16d_nearest_name(const char *name, const char *const *name
     const size_t len = strlen(name);
     const size_t limit = len / 3 > 2 ? len / 3 : 2;
     const char *best = NULL;
-    size_t best_d = (size_t)-1;
+    size_t best_d = (size_t)-1, best_dlen = (size_t)-1;
     for (size_t i = 0; i < n; i++) {
         if (!names[i] || strcmp(names[i], name) == 0)
             continue;
@@ -66,9 +76,16 @@ F16D_API const char *f16d_nearest_name(const char *name, const char *const *name
             size_t ds = osa_distance(name, names[i], (size_t)(cut - names[i]));
             d = ds < d ? ds : d;
         }
-        if (d <= limit && d < strlen(names[i]) && d < best_d) {
+        size_t shorter = strlen(names[i]) < len ? strlen(names[i]) : len;
+        if (shorter >= 3 && same_start(name, names[i], shorter) && d > limit)
+            d = limit; /* one begins with the other */
+        /* of equally near names, the one closest in length (a swap over
+         * a deletion: "abs=>" is "abs>=", not "abs>"), then the first */
+        size_t m = strlen(names[i]), dlen = m > len ? m - len : len - m;
+        if (d <= limit && d < m && (d < best_d || (d == best_d && dlen < best_dlen))) {
             best = names[i];
             best_d = d;
+            best_dlen = dlen;
         }
     }
     return best;
