@@ -533,7 +533,8 @@ static int m_random_profile(lua_State *L)
 static int m_load_profile(lua_State *L)
 {
     l_sim *s = f16di_lua_sim_check(L, 1);
-    const char *path = f16di_lua_check_path(L, 2, "load_profile");
+    const char *path =
+        f16di_lua_input_path(L, f16di_lua_check_path(L, 2, "load_profile"), "load_profile");
     return f16di_lua_raise_damage(L, s, f16d_damage_load_profile(s->damage, path), "load_profile",
                                   1);
 }

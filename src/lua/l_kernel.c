@@ -2,11 +2,13 @@
  * l_kernel.c — the bottom of the Lua binding (l_kernel.h): the engine
  * context, the sim handle and its parts, errors, argument checks.
  */
+#define _POSIX_C_SOURCE 200809L /* stat */
 #include "l_kernel.h"
 
 #include "common/names.h"
 
 #include <stdarg.h>
+#include <sys/stat.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -437,5 +439,27 @@ const char *f16di_lua_output_path(lua_State *L, const char *path, const char *wh
         lua_pushfstring(L, "%s/%s", c->outdir, path);
     else
         lua_pushstring(L, path);
+    return lua_tostring(L, -1);
+}
+
+const char *f16di_lua_input_path(lua_State *L, const char *path, const char *what)
+{
+    const l_ctx *c = f16di_lua_ctx(L);
+    struct stat sb;
+    int relative = path[0] && path[0] != '/' && path[0] != '\\' && path[1] != ':';
+    if (!c->sandbox || !c->outdir || !relative) {
+        lua_pushstring(L, path);
+        return lua_tostring(L, -1);
+    }
+    const char *in_out = lua_pushfstring(L, "%s/%s", c->outdir, path);
+    if (stat(in_out, &sb) == 0)
+        return in_out; /* what save_profile wrote there */
+    lua_pop(L, 1);
+    if (stat(path, &sb) != 0)
+        f16di_lua_input_error(L, 1,
+                              "%s: '%s' is neither in the output folder (%s/%s) nor in the "
+                              "working directory",
+                              what, path, c->outdir, path);
+    lua_pushstring(L, path);
     return lua_tostring(L, -1);
 }

@@ -208,4 +208,11 @@ const char *f16di_lua_check_path(lua_State *L, int idx, const char *what);
  * relative path without ".." under the output directory (raises otherwise). */
 const char *f16di_lua_output_path(lua_State *L, const char *path, const char *what);
 
+/* Pushes (and returns) the file a script reads: in the sandbox a relative
+ * path is taken against the output directory, like an output path (what
+ * save_profile wrote is read back under the same name), and against the
+ * working directory when the output directory has no such file; raises
+ * (a bad input) naming both when neither has it. Unchanged elsewhere. */
+const char *f16di_lua_input_path(lua_State *L, const char *path, const char *what);
+
 #endif

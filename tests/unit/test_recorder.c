@@ -273,12 +273,84 @@ static void csv_should_quote_and_round_trip(void **state)
     free(s);
 }
 
+/* A run that reaches the ground (policy stop) ends there complete: the
+ * last row is the impact step, the summary says "stop": "ground_impact"
+ * with the sim's own stop (f16d_sim_last_stop: the same numbers), carries
+ * the configuration, and takes members added before the commit; a
+ * property named twice is one column. */
+static void ground_should_end_a_run_complete(void **state)
+{
+    (void)state;
+    f16d_sim *sim = untrimmed_level_sim(0);
+    f16d_state x;
+    f16d_sim_get_state(sim, &x);
+    x.altitude_m = 20.0;
+    x.theta_rad = -0.25;
+    f16d_sim_set_state(sim, &x);
+    const char *cols[] = {"position/h-m", "position/h-m", "aero/alpha-rad"};
+    f16d_recorder_config rc;
+    f16d_recorder_config_default(&rc);
+    rc.csv_path = path_of("ground.csv");
+    rc.summary_path = path_of("ground.json");
+    rc.properties = cols;
+    rc.n_properties = 3;
+    f16d_recorder *rec = NULL;
+    assert_int_equal(f16d_recorder_new(&rec, sim, &rc), F16D_OK);
+    assert_int_equal(f16d_recorder_column_count(rec), 3); /* time, h, alpha */
+    assert_int_equal(f16d_recorder_run(rec, 10.0), F16D_OK);
+    f16d_stop stop;
+    f16d_sim_last_stop(sim, &stop);
+    assert_int_equal(stop.status, F16D_E_GROUND_IMPACT);
+    assert_true(f16d_recorder_row_count(rec) == stop.steps + 1);
+    assert_true(f16d_recorder_row(rec)[1] <= 0.0); /* the last row is below the ground */
+    assert_true(exists("ground.csv") && exists("ground.json"));
+    char *js = slurp("ground.json");
+    cJSON *o = cJSON_Parse(js);
+    assert_true(cJSON_IsTrue(cJSON_GetObjectItem(o, "complete")));
+    assert_string_equal(cJSON_GetObjectItem(o, "stop")->valuestring, "ground_impact");
+    const cJSON *g = cJSON_GetObjectItem(o, "ground_impact");
+    assert_true(cJSON_GetObjectItem(g, "t_s")->valuedouble == stop.impact_time_s);
+    assert_true(cJSON_GetObjectItem(g, "vertical_speed_mps")->valuedouble ==
+                stop.impact_vertical_mps);
+    const cJSON *cfg = cJSON_GetObjectItem(o, "config");
+    assert_string_equal(cJSON_GetObjectItem(cfg, "physics")->valuestring, "seed");
+    assert_string_equal(cJSON_GetObjectItem(cfg, "integrator")->valuestring, "rk4");
+    assert_string_equal(cJSON_GetObjectItem(cfg, "ground")->valuestring, "stop");
+    assert_true(cJSON_GetObjectItem(cfg, "dt_s")->valuedouble == 0.01);
+    assert_true(cJSON_GetObjectItem(cfg, "xcg")->valuedouble == 0.35);
+    cJSON_Delete(o);
+    free(js);
+    f16d_recorder_free(rec);
+
+    /* summary_add: between finish and commit only, one JSON value */
+    rc.csv_path = NULL;
+    rc.summary_path = path_of("added.json");
+    assert_int_equal(f16d_recorder_new(&rec, sim, &rc), F16D_OK);
+    assert_int_equal(f16d_recorder_summary_add(rec, "k", "1"), F16D_E_STATE);
+    assert_int_equal(f16d_recorder_start(rec), F16D_OK);
+    assert_int_equal(f16d_recorder_sample(rec), F16D_OK);
+    assert_int_equal(f16d_recorder_finish(rec), F16D_OK);
+    assert_int_equal(f16d_recorder_summary_add(rec, "scenario", "{\"a\": [1, 2]"), F16D_E_PARSE);
+    assert_int_equal(f16d_recorder_summary_add(rec, "scenario", "\"dive\""), F16D_OK);
+    assert_int_equal(f16d_recorder_summary_add(rec, "stop", "\"replaced\""), F16D_OK);
+    assert_int_equal(f16d_recorder_commit(rec), F16D_OK);
+    js = slurp("added.json");
+    o = cJSON_Parse(js);
+    assert_string_equal(cJSON_GetObjectItem(o, "scenario")->valuestring, "dive");
+    assert_string_equal(cJSON_GetObjectItem(o, "stop")->valuestring, "replaced");
+    cJSON_Delete(o);
+    free(js);
+    f16d_recorder_free(rec);
+    f16d_sim_free(sim);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(default_columns_should_be_the_state),
         cmocka_unit_test(run_should_write_the_rows_and_the_summary),
         cmocka_unit_test(failed_run_should_leave_only_incomplete_files),
+        cmocka_unit_test(ground_should_end_a_run_complete),
         cmocka_unit_test(csv_should_quote_and_round_trip),
     };
     return cmocka_run_group_tests(tests, setup, NULL);

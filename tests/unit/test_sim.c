@@ -385,9 +385,54 @@ static void roll_and_heading_should_stay_wrapped(void **state)
     f16d_sim_free(sim);
 }
 
+/* No hidden initial state: a new sim has none (state and commands zero)
+ * and refuses to step, to give outputs or to take one state member, each
+ * message naming what to call; a whole state or a trim gives it one. */
+static void new_sim_should_refuse_to_fly_until_given_a_state(void **state)
+{
+    (void)state;
+    f16d_sim *sim = NULL;
+    assert_int_equal(f16d_sim_new(&sim, NULL), F16D_OK);
+    assert_false(f16d_sim_has_initial_condition(sim));
+    f16d_state s, zero;
+    memset(&zero, 0, sizeof zero);
+    f16d_sim_get_state(sim, &s);
+    assert_memory_equal(&s, &zero, sizeof s);
+    f16d_controls c;
+    f16d_sim_get_controls(sim, &c);
+    assert_true(c.throttle == 0.0 && c.stab_left_rad == 0.0);
+    assert_int_equal(f16d_sim_step(sim, 1), F16D_E_STATE);
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "no initial condition"));
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "f16d_sim_trim"));
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "f16d_sim_set_state"));
+    assert_int_equal(f16d_sim_run_until(sim, 1.0), F16D_E_STATE);
+    assert_true(f16d_sim_time(sim) == 0.0 && f16d_sim_step_count(sim) == 0);
+    assert_int_equal(f16d_sim_step(sim, 0), F16D_OK); /* nothing asked, nothing refused */
+    f16d_outputs o;
+    assert_int_equal(f16d_sim_outputs(sim, &o), F16D_E_STATE);
+    f16d_property_id phi;
+    assert_int_equal(f16d_sim_property_find(sim, "attitude/phi-rad", &phi), F16D_OK);
+    assert_int_equal(f16d_sim_property_set(sim, phi, 0.1), F16D_E_STATE);
+    assert_non_null(strstr(f16d_sim_errmsg(sim), "whole state"));
+
+    s.airspeed_mps = 150.0;
+    s.altitude_m = 3000.0;
+    assert_int_equal(f16d_sim_set_state(sim, &s), F16D_OK);
+    assert_true(f16d_sim_has_initial_condition(sim));
+    assert_int_equal(f16d_sim_step(sim, 1), F16D_OK);
+    assert_int_equal(f16d_sim_outputs(sim, &o), F16D_OK);
+    f16d_sim_free(sim);
+
+    f16d_sim *trimmed = trimmed_sim(); /* a trim gives one too */
+    assert_true(f16d_sim_has_initial_condition(trimmed));
+    assert_int_equal(f16d_sim_step(trimmed, 1), F16D_OK);
+    f16d_sim_free(trimmed);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(new_sim_should_refuse_to_fly_until_given_a_state),
         cmocka_unit_test(check_case_should_match_the_book_in_si),
         cmocka_unit_test(level_trim_should_hold_for_ten_seconds),
         cmocka_unit_test(trim_should_match_the_book_table),

@@ -1,6 +1,7 @@
 /*
- * test_stop.c — the structured stop of a step call (f16d_sim_last_stop) and
- * the sim's own list of envelope warnings (f16d_sim_warning_count/_warning).
+ * test_stop.c — the structured stop of a step call (f16d_sim_last_stop),
+ * the ground impact, and the sim's own list of envelope warnings
+ * (f16d_sim_warning_count/_warning/_info).
  * The cases are built so the answer is known: a state with Vt = 1e-320
  * overflows the damping terms in the first step (test_sim.c's divergence
  * case); a dive from 5 m at 150 m/s with theta = -0.3 rad crosses the ground
@@ -136,6 +137,17 @@ static void warnings_should_be_kept_by_the_sim(void **state)
     assert_int_equal(f16d_sim_warning_count(sim), 1);
     assert_string_equal(f16d_sim_warning(sim, 0), last);
     assert_non_null(strstr(last, "altitude"));
+    /* the same warning as data: the step's end time, the quantity, its value */
+    f16d_warning_info w;
+    assert_int_equal(f16d_sim_warning_info(sim, 0, &w), F16D_OK);
+    assert_string_equal(w.quantity, "altitude_m");
+    assert_true(w.value < 0.0 && w.time_s > 0.0 && w.time_s <= 1.0);
+    char t_text[40], v_text[40];
+    snprintf(t_text, sizeof t_text, "t = %.4g s", w.time_s);
+    snprintf(v_text, sizeof v_text, "altitude %.2f m", w.value);
+    assert_non_null(strstr(last, t_text));
+    assert_non_null(strstr(last, v_text));
+    assert_int_equal(f16d_sim_warning_info(sim, 1, &w), F16D_E_INVALID_ARG);
     f16d_sim_reset_time(sim);
     dive(sim);
     assert_int_equal(f16d_sim_step(sim, 100), F16D_OK);
@@ -144,9 +156,90 @@ static void warnings_should_be_kept_by_the_sim(void **state)
     f16d_sim_free(sim);
 }
 
+/* A dive from 20 m: theta - alpha = -0.3 rad at 150 m/s, about -44 m/s
+ * vertically, so the ground comes within half a second. */
+static f16d_sim *diving_sim(f16d_ground_policy ground)
+{
+    f16d_sim *sim = untrimmed_level_sim(ground == F16D_GROUND_CONTINUE);
+    f16d_state s;
+    f16d_sim_get_state(sim, &s);
+    s.altitude_m = 20.0;
+    s.theta_rad = -0.25;
+    assert_int_equal(f16d_sim_set_state(sim, &s), F16D_OK);
+    return sim;
+}
+
+/* The ground ends the flight (policy stop, the default): the step that
+ * reaches altitude <= 0 is kept, the stop says when the altitude crossed 0
+ * and how fast it was falling. The expected values come from a twin that
+ * flies on (ground continue): the same steps bit for bit, the crossing
+ * interpolated linearly between its altitudes before and after the step,
+ * the vertical speed within 1 % of the step's mean descent rate. */
+static void ground_should_end_the_flight_where_it_is_crossed(void **state)
+{
+    (void)state;
+    f16d_sim *sim = diving_sim(F16D_GROUND_STOP), *twin = diving_sim(F16D_GROUND_CONTINUE);
+    const double dt = 0.01;
+    assert_int_equal(f16d_sim_step(sim, 1000), F16D_E_GROUND_IMPACT);
+    f16d_stop stop;
+    assert_int_equal(f16d_sim_last_stop(sim, &stop), F16D_OK);
+    assert_int_equal(stop.status, F16D_E_GROUND_IMPACT);
+    assert_string_equal(stop.quantity, "altitude_m");
+    const uint64_t k = stop.steps;
+    assert_true(k > 10 && k < 100 && k == f16d_sim_step_count(sim));
+    assert_true(stop.time_s == f16d_sim_time(sim) && stop.last_state.altitude_m <= 0.0);
+
+    f16d_state before, after;
+    assert_int_equal(f16d_sim_step(twin, k - 1), F16D_OK);
+    f16d_sim_get_state(twin, &before);
+    assert_true(before.altitude_m > 0.0);
+    assert_int_equal(f16d_sim_step(twin, 1), F16D_OK);
+    f16d_sim_get_state(twin, &after);
+    assert_memory_equal(&after, &stop.last_state, sizeof after);
+    const double h0 = before.altitude_m, h1 = after.altitude_m;
+    const double t_prev = (double)(k - 1) * dt;
+    assert_true(stop.impact_time_s == t_prev + h0 / (h0 - h1) * dt);
+    const double mean_rate = (h1 - h0) / dt;
+    assert_true(mean_rate < -30.0 && mean_rate > -60.0);
+    assert_close(stop.impact_vertical_mps, mean_rate, 0.01);
+    char want[64];
+    snprintf(want, sizeof want, "ground impact at t = %.3f s", stop.impact_time_s);
+    assert_non_null(strstr(f16d_sim_errmsg(sim), want));
+
+    /* on the ground it stays: the next call ends at once, nothing steps */
+    assert_int_equal(f16d_sim_step(sim, 5), F16D_E_GROUND_IMPACT);
+    assert_true(f16d_sim_step_count(sim) == k);
+    /* the twin flies on below the ground */
+    assert_int_equal(f16d_sim_step(twin, 10), F16D_OK);
+    f16d_sim_get_state(twin, &after);
+    assert_true(after.altitude_m < h1);
+    f16d_sim_free(twin);
+    f16d_sim_free(sim);
+}
+
+static void ground_policy_should_be_checked_and_settable(void **state)
+{
+    (void)state;
+    f16d_sim_config cfg;
+    f16d_sim_config_default(&cfg);
+    assert_int_equal(cfg.ground, F16D_GROUND_STOP);
+    cfg.ground = (f16d_ground_policy)7;
+    f16d_sim *sim = NULL;
+    assert_int_equal(f16d_sim_new(&sim, &cfg), F16D_E_INVALID_ARG);
+    sim = diving_sim(F16D_GROUND_STOP);
+    assert_int_equal(f16d_sim_set_ground_policy(sim, (f16d_ground_policy)-1), F16D_E_INVALID_ARG);
+    assert_int_equal(f16d_sim_set_ground_policy(sim, F16D_GROUND_CONTINUE), F16D_OK);
+    f16d_sim_config_get(sim, &cfg);
+    assert_int_equal(cfg.ground, F16D_GROUND_CONTINUE);
+    assert_int_equal(f16d_sim_step(sim, 100), F16D_OK); /* through the ground, 1 s */
+    f16d_sim_free(sim);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(ground_should_end_the_flight_where_it_is_crossed),
+        cmocka_unit_test(ground_policy_should_be_checked_and_settable),
         cmocka_unit_test(divergence_should_name_the_state_member),
         cmocka_unit_test(envelope_stop_should_name_the_quantity),
         cmocka_unit_test(completed_call_should_clear_the_stop),
