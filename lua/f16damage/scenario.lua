@@ -6,9 +6,13 @@
 -- produces the rows (sim:run's on_row: memory stays flat whatever until_s).
 -- A bit_identical_until expectation steps a second, healthy sim of the same
 -- setup (its damage handle is inert) alongside, up to its t. t.envelope (a policy string or an
--- envelope table) is applied to the sim setup returns. An expectation
--- whose check raises makes the run fail (outputs left *.incomplete).
--- Returns {{name=, passed=, message=}}, summary.
+-- envelope table) and t.ground are applied to the sim setup returns. The
+-- columns are canonical property paths (a state key names the same
+-- column); a name the sim does not have is reported where it was written.
+-- An expectation whose check raises makes the run fail (outputs left
+-- *.incomplete). The run's summary (and JSON) gets the scenario's name,
+-- the --set items and the verdicts. Returns {{name=, passed=, message=}},
+-- summary.
 local f16 = require "f16damage"
 -- the library's internal functions, given to its own modules only
 local internal = select(2, ...)

@@ -304,9 +304,14 @@ static int run_main(int argc, char **argv, int default_scenario)
         "*.incomplete files and prints the time reached. A run that stops (divergence,\n"
         "envelope policy stop, a script error, a blown budget) leaves NAME.json.incomplete\n"
         "with the error, the time, the quantity and the last finite state. Envelope\n"
-        "warnings go to stderr and into the summary's \"warnings\". Exit status: 0 ok,\n"
-        "1 an expectation failed, 2 bad usage or the file cannot be loaded, 3 runtime\n"
-        "error (a raising expectation check included).\n",
+        "warnings go to stderr and into the summary's \"warnings\". A step that reaches\n"
+        "altitude <= 0 ends the flight (--ground stop, the default): complete outputs,\n"
+        "\"stop\": \"ground_impact\" in the JSON, and the exit status of the expectations.\n"
+        "A file that builds a scenario and does not return it is an error; one that\n"
+        "builds none and returns none runs as a script. Exit status: 0 ok, 1 an\n"
+        "expectation failed, 2 bad usage, a file that cannot be loaded, or bad input in\n"
+        "the scenario (an unknown key, name or value), 3 runtime error (a raising\n"
+        "expectation check included).\n",
         opts, default_scenario ? 0 : 1, 1};
     char **pos = NULL;
     size_t npos = 0;
