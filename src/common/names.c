@@ -35,14 +35,14 @@ static size_t osa_distance(const char *a, const char *b, size_t m)
         cur[0] = i;
         for (size_t j = 1; j <= m; j++) {
             int ca = tolower((unsigned char)a[i - 1]), cb = tolower((unsigned char)b[j - 1]);
-            size_t best = prev[j] + 1;           /* deletion */
+            size_t best = prev[j] + 1; /* deletion */
             if (cur[j - 1] + 1 < best)
-                best = cur[j - 1] + 1;           /* insertion */
+                best = cur[j - 1] + 1; /* insertion */
             if (prev[j - 1] + (ca != cb) < best)
                 best = prev[j - 1] + (ca != cb); /* substitution */
             if (i > 1 && j > 1 && ca == tolower((unsigned char)b[j - 2]) &&
                 tolower((unsigned char)a[i - 2]) == cb && prev2[j - 2] + 1 < best)
-                best = prev2[j - 2] + 1;         /* adjacent swap */
+                best = prev2[j - 2] + 1; /* adjacent swap */
             cur[j] = best;
         }
     }

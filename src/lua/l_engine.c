@@ -284,32 +284,33 @@ f16d_status f16d_lua_set_envelope_policy(f16d_lua *e, const char *policy)
     return F16D_OK;
 }
 
-f16d_status f16d_lua_set_physics(f16d_lua *e, const char *physics)
+/* An override naming one of two values (names[i] is value i of its enum):
+ * *field gets the value, or -1 for NULL (no override). */
+static f16d_status set_override(f16d_lua *e, const char *name, const char *const names[2],
+                                const char *what, int *field)
 {
     if (!e)
         return F16D_E_INVALID_ARG;
-    if (physics && strcmp(physics, "seed") != 0 && strcmp(physics, "consistent") != 0) {
-        set_err(e, "physics must be seed or consistent");
+    if (name && strcmp(name, names[0]) != 0 && strcmp(name, names[1]) != 0) {
+        char msg[96];
+        snprintf(msg, sizeof msg, "%s must be %s or %s", what, names[0], names[1]);
+        set_err(e, msg);
         return F16D_E_INVALID_ARG;
     }
-    e->ctx->physics_override = !physics                             ? -1
-                               : strcmp(physics, "consistent") == 0 ? (int)F16D_PHYSICS_CONSISTENT
-                                                                    : (int)F16D_PHYSICS_SEED;
+    *field = !name ? -1 : strcmp(name, names[1]) == 0 ? 1 : 0;
     return F16D_OK;
+}
+
+f16d_status f16d_lua_set_physics(f16d_lua *e, const char *physics)
+{
+    static const char *const names[2] = {"seed", "consistent"}; /* F16D_PHYSICS_* */
+    return set_override(e, physics, names, "physics", e ? &e->ctx->physics_override : NULL);
 }
 
 f16d_status f16d_lua_set_ground_policy(f16d_lua *e, const char *policy)
 {
-    if (!e)
-        return F16D_E_INVALID_ARG;
-    if (policy && strcmp(policy, "stop") != 0 && strcmp(policy, "continue") != 0) {
-        set_err(e, "ground policy must be stop or continue");
-        return F16D_E_INVALID_ARG;
-    }
-    e->ctx->ground_override = !policy                           ? -1
-                              : strcmp(policy, "continue") == 0 ? (int)F16D_GROUND_CONTINUE
-                                                                : (int)F16D_GROUND_STOP;
-    return F16D_OK;
+    static const char *const names[2] = {"stop", "continue"}; /* F16D_GROUND_* */
+    return set_override(e, policy, names, "ground policy", e ? &e->ctx->ground_override : NULL);
 }
 
 void f16d_lua_set_warning_callback(f16d_lua *e, f16d_warning_callback cb, void *user)

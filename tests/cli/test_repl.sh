@@ -41,4 +41,10 @@ has "$WORK/err4" "stdin:7: in f"
 has "$WORK/err4" "stdin:9: in main chunk"
 hasnt "$WORK/err4" "stdin:2:"
 has "$WORK/out4" "2"
+# the REPL's one path base for profiles: the working directory, both ways
+mkdir -p "$WORK/cwd"
+(cd "$WORK/cwd" && printf 'sim:preset "WING_STRIKE_LEFT_HALF"\nsim:save_profile "p.json"\nsim:clear_profile()\nsim:load_profile "p.json"\n#sim:profile()\n' |
+  "$F16DAMAGE" repl > "$WORK/out5" 2> "$WORK/err5") || fail "save then load in the REPL: $(cat "$WORK/err5")"
+[ -e "$WORK/cwd/p.json" ] || fail "the REPL's save_profile did not write into the working directory"
+grep -qx 2 "$WORK/out5" || fail "the REPL did not read its 2 events back"
 finish

@@ -14,12 +14,12 @@
 #include "common/names.h"
 #include "f16damage.h"
 
-static const char *const ops[] = {"<", "<=", ">", ">=", "==", "~=", "abs<", "abs<=", "abs>",
-                                  "abs>="};
-static const char *const sections[] = {"left_root", "left_mid", "left_tip", "right_root",
+static const char *const ops[] = {
+    "<", "<=", ">", ">=", "==", "~=", "abs<", "abs<=", "abs>", "abs>="};
+static const char *const sections[] = {"left_root", "left_mid",  "left_tip",  "right_root",
                                        "right_mid", "right_tip", "stab_left", "stab_right"};
-static const char *const options[] = {"altitude_m", "airspeed_mps", "gamma_rad",
-                                      "turn_rate_rps", "free_bank", "split_stab"};
+static const char *const options[] = {"altitude_m",    "airspeed_mps", "gamma_rad",
+                                      "turn_rate_rps", "free_bank",    "split_stab"};
 
 static void nearest_should_count_swaps_and_stems(void **state)
 {
