@@ -85,6 +85,7 @@ typedef struct run_args {
     cli_list sets;
     scen_limit_args limits;
     const char *envelope;
+    const char *ground;  /* --ground over the scenario's sims, or NULL */
     const char *physics; /* --physics over the scenario's sims, or NULL */
     const char *path; /* the scenario being run, for messages */
     const char *builtin_text; /* the built-in default scenario's text, or NULL */
@@ -148,7 +149,8 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
     opt.evaluate = 1;
     opt.source_text = a->builtin_text;
     opt.physics = a->physics;
-    if (scen_limits_from_args(cmdname, &a->limits, a->envelope, &opt) != 0) {
+    if (scen_limits_from_args(cmdname, &a->limits, a->envelope, &opt) != 0 ||
+        scen_ground_from_arg(cmdname, a->ground, &opt) != 0) {
         rc = CLI_USAGE;
         goto out;
     }
@@ -181,14 +183,18 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
     }
     case SCEN_NOT_SCENARIO:
         if (!a->quiet)
-            printf("%s: ran as a script (it returns no scenario table); wall time %.3f s\n",
+            printf("%s: ran as a script (it returns no scenario table and builds none); wall "
+                   "time %.3f s\n",
                    path, wall);
         goto out_res;
     case SCEN_BAD_OPTION:
-    case SCEN_LOAD_ERROR:
-        cli_error(cmdname, "%s", res.error);
+    case SCEN_LOAD_ERROR: {
+        /* bad input: the message, not the library's frames that found it */
+        const char *tb = strstr(res.error, "\nstack traceback:");
+        cli_error(cmdname, "%.*s", tb ? (int)(tb - res.error) : (int)strlen(res.error), res.error);
         rc = CLI_USAGE;
         break;
+    }
     default:
         cli_error(cmdname, "%s: %s: %s", path, scen_kind_name(res.kind), res.error);
         rc = CLI_FAULT;
@@ -281,6 +287,10 @@ static int run_main(int argc, char **argv, int default_scenario)
         {"--envelope", CLI_OPT_STRING, "POLICY",
          "validity envelope: warn (once per quantity), stop or ignore; overrides the scenario",
          &a.envelope, NULL},
+        {"--ground", CLI_OPT_STRING, "POLICY",
+         "at altitude <= 0: stop (default: the flight ends there, exit 0) or continue; "
+         "overrides the scenario",
+         &a.ground, NULL},
         {"--physics", CLI_OPT_STRING, "seed|consistent",
          "damage physics of every sim the scenario creates; overrides the scenario", &a.physics,
          NULL},
@@ -295,9 +305,14 @@ static int run_main(int argc, char **argv, int default_scenario)
         "*.incomplete files and prints the time reached. A run that stops (divergence,\n"
         "envelope policy stop, a script error, a blown budget) leaves NAME.json.incomplete\n"
         "with the error, the time, the quantity and the last finite state. Envelope\n"
-        "warnings go to stderr and into the summary's \"warnings\". Exit status: 0 ok,\n"
-        "1 an expectation failed, 2 bad usage or the file cannot be loaded, 3 runtime\n"
-        "error (a raising expectation check included).\n",
+        "warnings go to stderr and into the summary's \"warnings\". A step that reaches\n"
+        "altitude <= 0 ends the flight (--ground stop, the default): complete outputs,\n"
+        "\"stop\": \"ground_impact\" in the JSON, and the exit status of the expectations.\n"
+        "A file that builds a scenario and does not return it is an error; one that\n"
+        "builds none and returns none runs as a script. Exit status: 0 ok, 1 an\n"
+        "expectation failed, 2 bad usage, a file that cannot be loaded, or bad input in\n"
+        "the scenario (an unknown key, name or value), 3 runtime error (a raising\n"
+        "expectation check included).\n",
         opts, default_scenario ? 0 : 1, 1};
     char **pos = NULL;
     size_t npos = 0;

@@ -31,6 +31,7 @@ typedef struct scen_options {
     int cpu_given, cpu_per_sim_given;
     const char *envelope_policy;  /* "warn"/"stop"/"ignore" over the scenario's, or NULL */
     const char *physics;          /* "seed"/"consistent" over the scenario's sims, or NULL */
+    const char *ground_policy;    /* "stop"/"continue" over the scenario's sims, or NULL */
     f16d_warning_callback warn;   /* envelope warnings, one line each, or NULL */
     void *warn_user;
     const char *source_text;      /* run this text (named `path`) instead of reading the file */
@@ -66,6 +67,10 @@ typedef struct scen_limit_args {
  * error for cmdname and returns -1. */
 int scen_limits_from_args(const char *cmdname, const scen_limit_args *a, const char *envelope,
                           scen_options *opt);
+
+/* --ground POLICY checked into opt. Returns 0, or prints the error for
+ * cmdname and returns -1. */
+int scen_ground_from_arg(const char *cmdname, const char *ground, scen_options *opt);
 
 typedef enum scen_kind {
     SCEN_OK = 0,        /* ran to the end (expectations may have failed) */

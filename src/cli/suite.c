@@ -392,7 +392,7 @@ int cli_test(int argc, char **argv)
     int tap = 0, jobs_seen = 0, list_only = 0;
     scen_limit_args limits;
     memset(&limits, 0, sizeof limits);
-    const char *envelope = NULL;
+    const char *envelope = NULL, *ground = NULL;
     cli_list sets = {NULL, 0};
     const cli_opt opts[] = {
         {"--jobs", CLI_OPT_UINT, "N", "worker processes (default: number of cores)", &jobs,
@@ -417,6 +417,9 @@ int cli_test(int argc, char **argv)
         {"--list", CLI_OPT_FLAG, NULL, "print this shard's cases and exit", &list_only, NULL},
         {"--envelope", CLI_OPT_STRING, "POLICY",
          "validity envelope of every scenario: warn, stop or ignore", &envelope, NULL},
+        {"--ground", CLI_OPT_STRING, "POLICY",
+         "at altitude <= 0: stop (the flight ends there) or continue; overrides the scenarios",
+         &ground, NULL},
         SCEN_LIMIT_OPTIONS(limits),
         {NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
@@ -448,7 +451,8 @@ int cli_test(int argc, char **argv)
     discovery found;
     memset(&found, 0, sizeof found);
     rc = CLI_USAGE;
-    if (scen_limits_from_args("test", &limits, envelope, &lim) != 0) {
+    if (scen_limits_from_args("test", &limits, envelope, &lim) != 0 ||
+        scen_ground_from_arg("test", ground, &lim) != 0) {
         /* printed */
     } else if (jobs_seen && (jobs < 1 || jobs > 1024)) {
         cli_error("test", "--jobs %llu: expected 1..1024", (unsigned long long)jobs);
@@ -484,6 +488,7 @@ int cli_test(int argc, char **argv)
         plan.cpu_per_sim_s = lim.cpu_per_sim_s;
         plan.cpu_per_sim_given = lim.cpu_per_sim_given;
         plan.envelope_policy = lim.envelope_policy;
+        plan.ground_policy = lim.ground_policy;
         plan.sets = &sets;
         char **paths = malloc(found.n * sizeof *paths);
         if (!paths) {

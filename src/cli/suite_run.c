@@ -125,6 +125,7 @@ static void child_main(const char *path, uint64_t seed, int res_fd)
         opt.memory_limit_bytes = g_plan->memory_limit_bytes;
         opt.memory_given = g_plan->memory_given;
         opt.envelope_policy = g_plan->envelope_policy;
+        opt.ground_policy = g_plan->ground_policy;
     }
     if (g_plan) {
         opt.cpu_limit_s = g_plan->cpu_limit_s;

@@ -29,6 +29,7 @@ typedef struct suite_plan {
     double cpu_limit_s, cpu_per_sim_s; /* the CPU-time watchdog's limits */
     int cpu_given, cpu_per_sim_given;
     const char *envelope_policy;
+    const char *ground_policy; /* --ground, or NULL */
     const cli_list *sets; /* --set NAME=VALUE of every case (checked) */
 } suite_plan;
 

@@ -134,10 +134,12 @@ f16d_status f16di_random_plan_make(const f16d_aircraft *ac, const f16d_random_sp
                              "random profile: empty section list");
         for (i = 0; i < sp->n_sections; i++) {
             int s = f16di_section_index_of(ac, sp->sections[i]);
+            char hint[400];
             if (s < 0)
                 return plan_fail(err, err_len, F16D_E_UNKNOWN_NAME,
-                                 "random profile: unknown section '%s'",
-                                 sp->sections[i] != NULL ? sp->sections[i] : "(null)");
+                                 "random profile: unknown section '%s' %s",
+                                 sp->sections[i] != NULL ? sp->sections[i] : "(null)",
+                                 f16di_section_hint(ac, sp->sections[i], hint, sizeof hint));
             plan->sections[plan->n_sections++] = s;
         }
     }
@@ -151,10 +153,12 @@ f16d_status f16di_random_plan_make(const f16d_aircraft *ac, const f16d_random_sp
                              "random profile: surface list must have 1..5 names");
         for (i = 0; i < sp->n_surfaces; i++) {
             int s = f16di_surface_from_name(sp->surfaces[i]);
+            char hint[200];
             if (s == SURF_NONE)
                 return plan_fail(err, err_len, F16D_E_UNKNOWN_NAME,
-                                 "random profile: unknown surface '%s'",
-                                 sp->surfaces[i] != NULL ? sp->surfaces[i] : "(null)");
+                                 "random profile: unknown surface '%s' %s",
+                                 sp->surfaces[i] != NULL ? sp->surfaces[i] : "(null)",
+                                 f16di_surface_hint(sp->surfaces[i], hint, sizeof hint));
             plan->surfaces[plan->n_surfaces++] = s;
         }
     }

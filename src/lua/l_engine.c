@@ -195,7 +195,8 @@ struct lua_State *f16d_lua_state(f16d_lua *e)
 }
 
 /* ---------------------------------------------------------- parameters */
-/* Protected: params[name] = value (1 name, 2 value), the table made on
+/* Protected: params[name] = value (1 name, 2 value, 3 the item as given
+ * "name=value", kept in order for the run's summary), the tables made on
  * first use (memory). */
 static int set_param_lua(lua_State *L)
 {
@@ -203,6 +204,9 @@ static int set_param_lua(lua_State *L)
     lua_pushvalue(L, 1);
     lua_pushvalue(L, 2);
     lua_rawset(L, -3);
+    f16di_lua_ctx_table(L, L_CTX_SETS);
+    lua_pushvalue(L, 3);
+    lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
     return 0;
 }
 
@@ -225,7 +229,8 @@ f16d_status f16d_lua_set_param(f16d_lua *e, const char *name, const char *value)
         lua_pop(L, 1);
         lua_pushstring(L, value);
     }
-    return pcall_top(e, 2, 0);
+    lua_pushfstring(L, "%s=%s", name, value);
+    return pcall_top(e, 3, 0);
 }
 
 static int param_used(lua_State *L)
@@ -347,18 +352,33 @@ f16d_status f16d_lua_set_envelope_policy(f16d_lua *e, const char *policy)
     return F16D_OK;
 }
 
-f16d_status f16d_lua_set_physics(f16d_lua *e, const char *physics)
+/* An override naming one of two values (names[i] is value i of its enum):
+ * *field gets the value, or -1 for NULL (no override). */
+static f16d_status set_override(f16d_lua *e, const char *name, const char *const names[2],
+                                const char *what, int *field)
 {
     if (!e)
         return F16D_E_INVALID_ARG;
-    if (physics && strcmp(physics, "seed") != 0 && strcmp(physics, "consistent") != 0) {
-        set_err(e, "physics must be seed or consistent");
+    if (name && strcmp(name, names[0]) != 0 && strcmp(name, names[1]) != 0) {
+        char msg[96];
+        snprintf(msg, sizeof msg, "%s must be %s or %s", what, names[0], names[1]);
+        set_err(e, msg);
         return F16D_E_INVALID_ARG;
     }
-    e->ctx->physics_override = !physics                             ? -1
-                               : strcmp(physics, "consistent") == 0 ? (int)F16D_PHYSICS_CONSISTENT
-                                                                    : (int)F16D_PHYSICS_SEED;
+    *field = !name ? -1 : strcmp(name, names[1]) == 0 ? 1 : 0;
     return F16D_OK;
+}
+
+f16d_status f16d_lua_set_physics(f16d_lua *e, const char *physics)
+{
+    static const char *const names[2] = {"seed", "consistent"}; /* F16D_PHYSICS_* */
+    return set_override(e, physics, names, "physics", e ? &e->ctx->physics_override : NULL);
+}
+
+f16d_status f16d_lua_set_ground_policy(f16d_lua *e, const char *policy)
+{
+    static const char *const names[2] = {"stop", "continue"}; /* F16D_GROUND_* */
+    return set_override(e, policy, names, "ground policy", e ? &e->ctx->ground_override : NULL);
 }
 
 void f16d_lua_set_warning_callback(f16d_lua *e, f16d_warning_callback cb, void *user)
@@ -387,10 +407,23 @@ static f16d_status after_load(f16d_lua *e, int rc)
     e->scenario_ref = LUA_NOREF;
     e->scenario_name[0] = 0;
     clear_results(e);
+    lua_pushnil(L); /* the scenarios this load builds (f16damage.scenario) */
+    f16di_lua_ctx_set(L, L_CTX_BUILT);
     f16d_status st = pcall_top(e, 0, 1);
     if (st != F16D_OK)
         return st;
-    if (lua_istable(L, -1)) {
+    if (!f16di_lua_returns_scenario(L, -1) && f16di_lua_unreturned_scenario(L, -1)) {
+        /* built, then neither returned nor run: a missing `return` */
+        char msg[512];
+        snprintf(msg, sizeof msg,
+                 "%s: a scenario is built here (f16damage.scenario) but the file does not "
+                 "return it: write `return f16damage.scenario { ... }`",
+                 lua_tostring(L, -1));
+        lua_pop(L, 2);
+        set_err(e, msg);
+        return F16D_E_PARSE;
+    }
+    if (f16di_lua_returns_scenario(L, -1)) {
         if (lua_getfield(L, -1, "name") == LUA_TSTRING)
             snprintf(e->scenario_name, sizeof e->scenario_name, "%s", lua_tostring(L, -1));
         lua_pop(L, 1);
@@ -447,6 +480,8 @@ f16d_status f16d_lua_load_file(f16d_lua *e, const char *path)
     if (!e || !path)
         return F16D_E_INVALID_ARG;
     set_script_dir(e, path);
+    if (f16di_lua_ctx_string(&e->ctx->script_path, path) != 0)
+        return F16D_E_NOMEM;
     return after_load(e, f16di_lua_load_text_file(e->L, path));
 }
 
@@ -454,6 +489,7 @@ f16d_status f16d_lua_load_string(f16d_lua *e, const char *code, const char *chun
 {
     if (!e || !code)
         return F16D_E_INVALID_ARG;
+    f16di_lua_ctx_string(&e->ctx->script_path, NULL);
     return after_load(
         e, luaL_loadbufferx(e->L, code, strlen(code), chunkname ? chunkname : "=string", "t"));
 }
