@@ -899,8 +899,9 @@ F16D_API void f16d_analysis_free(f16d_analysis *analysis);
 /* N aircraft of one configuration, each with its own state, commands,
  * damage profile and damage state, stepped together: SIMD across aircraft
  * and worker threads over slices of the batch. Each aircraft's trajectory
- * is the one f16d_sim_step gives with the same configuration, start state,
- * commands and profile (bit for bit with the kernel's exact math, which is
+ * is the one f16d_sim_step gives with the same configuration (envelope
+ * policy STOP, ground policy CONTINUE), start state, commands and profile
+ * (bit for bit with the kernel's exact math, which is
  * the default; docs/python.md, "The batch in C"). An episode of an
  * aircraft ends when it diverges, leaves the envelope, reaches the ground
  * or reaches max_episode_steps; with auto_reset it restarts in the same
@@ -934,7 +935,9 @@ enum {
 };
 
 typedef struct f16d_batch_config {
-    f16d_sim_config sim;          /* as for f16d_sim_new; controls_layout is not used */
+    f16d_sim_config sim;          /* as for f16d_sim_new; controls_layout and ground are
+                                     not used: the ground ends an episode as the
+                                     envelope's altitude floor (F16D_END_GROUND) */
     unsigned threads;             /* threads stepping, the caller's included; 0 = 1 */
     f16d_envelope envelope;       /* limits; policy STOP ends episodes on leaving them,
                                      IGNORE only on divergence; WARN is refused */

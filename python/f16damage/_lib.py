@@ -50,6 +50,7 @@ class SimConfig(ctypes.Structure):
         ("reference_geometry", ctypes.c_int),
         ("constant_airspeed", ctypes.c_int),
         ("xcg", ctypes.c_double),
+        ("ground", ctypes.c_int),
     ]
 
 
@@ -221,6 +222,8 @@ class Stop(ctypes.Structure):
         ("time_s", ctypes.c_double),
         ("steps", ctypes.c_uint64),
         ("last_state", State),
+        ("impact_time_s", ctypes.c_double),
+        ("impact_vertical_mps", ctypes.c_double),
     ]
 
 

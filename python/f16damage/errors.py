@@ -59,10 +59,17 @@ class EnvelopeError(Error):
     status = 11
 
 
+class GroundImpactError(Error):
+    """A step reached altitude <= 0 under ground policy "stop": the flight
+    ended there (Sim.last_stop() has the impact's time and vertical speed)."""
+
+    status = 12
+
+
 _BY_STATUS = {
     1: InvalidArgumentError, 2: UnknownNameError, 3: ParseError, 4: FileError,
     5: OutOfMemoryError, 6: DivergedError, 7: TrimError, 8: TrimError, 9: CallbackError,
-    10: StateError, 11: EnvelopeError,
+    10: StateError, 11: EnvelopeError, 12: GroundImpactError,
 }
 
 

@@ -9,11 +9,13 @@ import numpy as np
 
 from . import _lib, events as _events
 from ._lib import lib
+from .errors import GroundImpactError
 
 _PHYSICS = {"seed": 0, "consistent": 1}
 _INTEGRATORS = {"rk4": 0, "euler": 1}
 _REFGEOM = {"effective": 0, "base": 1}
 _POLICIES = {"warn": 0, "stop": 1, "ignore": 2}
+_GROUND = {"stop": 0, "continue": 1}
 
 
 def choice(value, table, what):
@@ -35,7 +37,8 @@ def number(value, what):
     return value
 
 
-def sim_config(dt_s, physics, integrator, reference_geometry, xcg, constant_airspeed):
+def sim_config(dt_s, physics, integrator, reference_geometry, xcg, constant_airspeed,
+               ground="stop"):
     """An f16d_sim_config from keyword options (the library checks ranges)."""
     cfg = _lib.SimConfig()
     lib.f16d_sim_config_default(ctypes.byref(cfg))
@@ -45,6 +48,7 @@ def sim_config(dt_s, physics, integrator, reference_geometry, xcg, constant_airs
     cfg.reference_geometry = choice(reference_geometry, _REFGEOM, "reference_geometry")
     cfg.xcg = number(xcg, "xcg")
     cfg.constant_airspeed = 1 if constant_airspeed else 0
+    cfg.ground = choice(ground, _GROUND, "ground")
     return cfg
 
 
@@ -93,17 +97,21 @@ class Sim(_lib.Handle):
     """One F-16 (the C library's f16d_sim).
 
     Sim(dt_s=0.01, physics="seed", integrator="rk4", reference_geometry=
-    "effective", xcg=0.35, constant_airspeed=False, envelope=None): the
-    envelope is a dict of f16d_envelope's fields (policy "warn", "stop" or
-    "ignore"; default warn). Units are SI throughout."""
+    "effective", xcg=0.35, constant_airspeed=False, envelope=None,
+    ground="stop"): the envelope is a dict of f16d_envelope's fields (policy
+    "warn", "stop" or "ignore"; default warn); ground "stop" ends the flight
+    at the step that reaches altitude <= 0 (GroundImpactError), "continue"
+    flies on. A new sim has no flight condition: trim it or set its state
+    before stepping. Units are SI throughout."""
 
     _free = "f16d_sim_free"
     _what = "Sim"
 
     def __init__(self, dt_s=0.01, physics="seed", integrator="rk4",
                  reference_geometry="effective", xcg=0.35, constant_airspeed=False,
-                 envelope=None):
-        cfg = sim_config(dt_s, physics, integrator, reference_geometry, xcg, constant_airspeed)
+                 envelope=None, ground="stop"):
+        cfg = sim_config(dt_s, physics, integrator, reference_geometry, xcg, constant_airspeed,
+                         ground)
         env = envelope_struct(envelope, _POLICIES["warn"])
         handle = ctypes.c_void_p()
         status = lib.f16d_sim_new(ctypes.byref(handle), ctypes.byref(cfg))
@@ -153,7 +161,9 @@ class Sim(_lib.Handle):
     def step(self, n=1):
         """n steps of dt (damage update, command mapping, one integrator
         step each). A failing step raises (DivergedError, EnvelopeError
-        under policy 'stop') and keeps the last good state."""
+        under policy 'stop') and keeps the last good state; a step that
+        reaches the ground (ground "stop") raises GroundImpactError and
+        keeps the state at its end."""
         if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 0:
             raise ValueError("step: n must be a non-negative int, not %r" % (n,))
         self._check(lib.f16d_sim_step(self._handle(), int(n)))
@@ -383,11 +393,17 @@ class Sim(_lib.Handle):
     def last_stop(self):
         """How the last step call ended (f16d_sim_last_stop): status (0: it
         completed), the quantity that left the envelope or became
-        non-finite, and the time, step count and state the sim kept."""
+        non-finite, and the time, step count and state the sim kept; after a
+        ground impact also when the altitude crossed 0 (impact_time_s, linear
+        in the step) and the vertical speed there (impact_vertical_mps)."""
         st = _lib.Stop()
         self._check(lib.f16d_sim_last_stop(self._handle(), ctypes.byref(st)))
-        return {"status": st.status, "quantity": _lib.text(st.quantity), "time_s": st.time_s,
+        stop = {"status": st.status, "quantity": _lib.text(st.quantity), "time_s": st.time_s,
                 "steps": st.steps, "last_state": struct_dict(st.last_state)}
+        if st.status == GroundImpactError.status:
+            stop["impact_time_s"] = st.impact_time_s
+            stop["impact_vertical_mps"] = st.impact_vertical_mps
+        return stop
 
 
 def seed_value(seed):

@@ -16,9 +16,10 @@ TRIM = dict(altitude_m=3000.0, airspeed_mps=150.0)
 
 def reference(physics, i, seed=SEED, episode=0, steps=3000):
     """Aircraft i as one Sim: the same trim, the profile of its seed, the
-    envelope policy that ends a batch episode; stepped until it stops.
-    Returns (observation, stopped)."""
-    sim = f16.Sim(physics=physics, envelope={"policy": "stop"})
+    envelope policy that ends a batch episode (whose ground is the
+    envelope's altitude floor: ground policy "continue"); stepped until it
+    stops. Returns (observation, stopped)."""
+    sim = f16.Sim(physics=physics, envelope={"policy": "stop"}, ground="continue")
     sim.trim(**TRIM)
     sim.random_profile(seed=f16.aircraft_seed(seed, i, episode))
     stopped = False

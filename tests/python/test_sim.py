@@ -154,6 +154,34 @@ class SimTest(unittest.TestCase):
         self.assertEqual(stop["last_state"], sim.state)
         self.assertAlmostEqual(stop["time_s"], sim.time)
 
+    def test_ground_impact(self):
+        # a trimmed steady descent at gamma = -0.1 rad from 40 m: the sink
+        # rate is V sin(gamma) = 150 sin(-0.1) = -14.975 m/s, so the ground
+        # is reached after about 40 / 14.975 = 2.67 s
+        for ground in ("stop", "continue"):
+            sim = f16.Sim(ground=ground)
+            sim.trim(altitude_m=40.0, airspeed_mps=150.0, gamma_rad=-0.1)
+            if ground == "continue":  # flies on below the ground
+                sim.step(400)
+                self.assertLess(sim.state["altitude_m"], -10.0)
+                self.assertEqual(sim.last_stop()["status"], 0)
+                sim.close()
+                continue
+            with self.assertRaises(f16.GroundImpactError):
+                sim.step(400)
+            stop = sim.last_stop()
+            self.assertEqual(stop["status"], f16.GroundImpactError.status)
+            self.assertEqual(stop["quantity"], "altitude_m")
+            self.assertLessEqual(sim.state["altitude_m"], 0.0)  # the step's end is kept
+            # the crossing lies inside the last step, near 40 / 14.975 s
+            self.assertLessEqual(stop["impact_time_s"], sim.time)
+            self.assertGreater(stop["impact_time_s"], sim.time - 0.01)
+            self.assertAlmostEqual(stop["impact_time_s"], 40.0 / (150.0 * math.sin(0.1)),
+                                   delta=0.05)
+            self.assertAlmostEqual(stop["impact_vertical_mps"], -150.0 * math.sin(0.1),
+                                   delta=0.15)
+            sim.close()
+
 
 if __name__ == "__main__":
     unittest.main()

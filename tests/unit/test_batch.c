@@ -44,7 +44,9 @@ static f16d_batch *new_batch(size_t n, const f16d_batch_config *c)
 }
 
 /* The reference of aircraft i: a sim with the batch's physics and
- * integrator, trimmed the same way, the profile of seed(i, episode). */
+ * integrator, trimmed the same way, the profile of seed(i, episode); the
+ * envelope decides where it stops, the ground being its altitude floor, as
+ * in the batch (ground policy CONTINUE, envelope policy STOP). */
 static f16d_sim *reference(f16d_physics physics, f16d_integrator integ, uint64_t seed, size_t i,
                            uint64_t episode)
 {
@@ -53,6 +55,7 @@ static f16d_sim *reference(f16d_physics physics, f16d_integrator integ, uint64_t
     sc.physics = physics;
     sc.integrator = integ;
     f16d_sim *s = NULL;
+    sc.ground = F16D_GROUND_CONTINUE;
     assert_int_equal(f16d_sim_new(&s, &sc), F16D_OK);
     f16d_envelope env;
     f16d_envelope_default(&env);
@@ -370,9 +373,14 @@ static void auto_reset_should_restart_the_episode_after_the_ground(void **state)
     f16d_state s;
     f16d_controls u;
     low_start(&s, &u);
-    /* the reference: where and when the sim stops (policy STOP) */
+    /* the reference: where and when the sim stops (envelope policy STOP).
+     * The batch ends an episode at the envelope's altitude floor, keeping
+     * the last state inside, so the reference lets the envelope decide:
+     * ground policy CONTINUE (a sim's default, STOP, ends the flight at
+     * the end of the step that reached the ground, one step later). */
     f16d_sim *sim = NULL;
     assert_int_equal(f16d_sim_new(&sim, NULL), F16D_OK);
+    assert_int_equal(f16d_sim_set_ground_policy(sim, F16D_GROUND_CONTINUE), F16D_OK);
     f16d_envelope env;
     f16d_envelope_default(&env);
     env.policy = F16D_ENVELOPE_STOP;
