@@ -13,9 +13,11 @@
 #include <ctype.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "embedded.h"
+#include "io/file_check.h"
 #include "l_analysis.h"
 #include "l_callbacks.h"
 #include "l_event.h"
@@ -183,19 +185,23 @@ static int l_field_line(lua_State *L)
     if (!c->script_path || klen == 0 || !lua_getinfo(L, ">S", &ar) || ar.source[0] != '@' ||
         strcmp(ar.source + 1, c->script_path) != 0)
         return 0;
-    FILE *fp = fopen(c->script_path, "r");
-    if (!fp)
+    /* Through the one regular-file reader: the file may have been replaced
+     * (by a FIFO, say) since it was loaded. */
+    char *text = NULL, err[256];
+    size_t len = 0;
+    if (f16di_read_regular_file(c->script_path, (size_t)64 << 20, &text, &len, err, sizeof err) !=
+        F16D_OK)
         return 0;
-    char line[1024];
     int n = 0, found = 0;
-    while (!found && fgets(line, sizeof line, fp)) {
-        size_t len = strlen(line);
-        n += len > 0 && line[len - 1] == '\n'; /* a longer line counts once, at its end */
-        found = assigns(line, key, klen);
-    }
-    if (found && (strlen(line) == 0 || line[strlen(line) - 1] != '\n'))
+    for (char *line = text; !found && line < text + len;) {
+        char *end = memchr(line, '\n', (size_t)(text + len - line));
+        if (end)
+            *end = '\0';
         n++;
-    fclose(fp);
+        found = assigns(line, key, klen);
+        line = end ? end + 1 : text + len;
+    }
+    free(text);
     if (!found)
         return 0;
     lua_pushinteger(L, n);
