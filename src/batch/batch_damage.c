@@ -82,8 +82,8 @@ void f16di_batch_map_controls(f16d_batch *b, size_t i)
         blk->u[U_STAB_L + k][lane] = ueff[k];
 }
 
-/* The recompute and the plant after events fired: -1 when the damage
- * leaves no physical aircraft (the lane keeps its plant). */
+/* The recompute and the plant after events fired: -1 when the plant
+ * cannot be built (the lane keeps its plant). */
 static int refresh_plant(f16d_batch *b, size_t i)
 {
     const batch_aircraft *a = &b->air[i];
@@ -125,7 +125,11 @@ int f16di_batch_update_damage(f16d_batch *b, size_t i, double t_prev, double t_c
     f16di_batch_note_next_due(a, t_prev);
     if (!*fired)
         return 0;
-    if (refresh_plant(b, i) != 0)
+    /* the aircraft the events leave must be a physical body, as a sim's
+     * (physical.c): an episode never runs an unphysical plant */
+    if (f16di_check_physical(b->ac, NULL, s.f, a->dm_struct, a->dr_struct, a->dJ_struct,
+                             "batch event") != F16D_OK ||
+        refresh_plant(b, i) != 0)
         return -1;
     f16di_batch_map_controls(b, i); /* the failures may have changed */
     return 0;

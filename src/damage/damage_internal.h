@@ -115,6 +115,7 @@ struct f16d_damage {
     double heap_from_s;
     f16d_injected *inj; /* pending injected events: a min-heap by (time, seq) */
     size_t n_inj, cap_inj;
+    uint64_t queue_moves; /* entries swapped by the heaps' sifts (tests bound it) */
     uint64_t inj_seq;
     int first_window; /* the next update is the first since new/reset: [t_prev, t_curr] */
     f16d_event_log_entry *log;
@@ -186,6 +187,11 @@ void f16di_event_phi(const f16di_dmg_ref *s, const f16d_event *ev, int target,
  * "event 'x'") and the offending value. */
 f16d_status f16di_dmg_check_physical(f16d_damage *d, const double *f, double dm, const double dr[3],
                                      const double dJ[6], const char *what);
+/* The same for aircraft ac, the message (if any) in d's (d may be NULL:
+ * the batch, whose workers share no damage handle). */
+f16d_status f16di_check_physical(const f16d_aircraft *ac, f16d_damage *d, const double *f,
+                                 double dm, const double dr[3], const double dJ[6],
+                                 const char *what);
 /* The airframe box B (the section CGs widened by the largest chord), m. */
 void f16di_airframe_box(const f16d_aircraft *ac, double lo[3], double hi[3]);
 /* The largest physical mass, kg (10 times the base mass). */

@@ -56,6 +56,7 @@ static void prof_sift_up(f16d_damage *d, size_t i)
         h[i] = h[parent];
         h[parent] = t;
         i = parent;
+        d->queue_moves++;
     }
 }
 
@@ -74,6 +75,7 @@ static void prof_sift_down(f16d_damage *d, size_t i)
         h[i] = h[m];
         h[m] = t;
         i = m;
+        d->queue_moves++;
     }
 }
 
@@ -118,7 +120,7 @@ static int inj_before(const f16d_injected *a, const f16d_injected *b)
     return ta < tb || (ta == tb && a->seq < b->seq);
 }
 
-static void inj_sift_up(f16d_injected *h, size_t i)
+static void inj_sift_up(f16d_injected *h, size_t i, uint64_t *moves)
 {
     while (i > 0) {
         size_t parent = (i - 1) / 2;
@@ -128,10 +130,11 @@ static void inj_sift_up(f16d_injected *h, size_t i)
         h[i] = h[parent];
         h[parent] = t;
         i = parent;
+        ++*moves;
     }
 }
 
-static void inj_sift_down(f16d_injected *h, size_t n, size_t i)
+static void inj_sift_down(f16d_injected *h, size_t n, size_t i, uint64_t *moves)
 {
     for (;;) {
         size_t l = 2 * i + 1, r = l + 1, m = i;
@@ -145,6 +148,7 @@ static void inj_sift_down(f16d_injected *h, size_t n, size_t i)
         h[i] = h[m];
         h[m] = t;
         i = m;
+        ++*moves;
     }
 }
 
@@ -194,7 +198,7 @@ F16D_API f16d_status f16d_damage_inject(f16d_damage *damage, const f16d_event *e
     damage->inj = p;
     p[damage->n_inj].ev = *event;
     p[damage->n_inj].seq = damage->inj_seq++;
-    inj_sift_up(p, damage->n_inj++);
+    inj_sift_up(p, damage->n_inj++, &damage->queue_moves);
     return F16D_OK;
 }
 
@@ -361,7 +365,7 @@ static void batch_unpop(f16d_damage *d, const batch *b)
     }
     for (size_t i = 0; i < b->n_injd; i++) {
         d->inj[d->n_inj] = b->injd[i];
-        inj_sift_up(d->inj, d->n_inj++);
+        inj_sift_up(d->inj, d->n_inj++, &d->queue_moves);
     }
 }
 
@@ -385,7 +389,7 @@ static f16d_status pop_batch(f16d_damage *d, double t_curr_s, batch *b)
     while (d->n_inj && d->inj[0].ev.trigger_time_s <= t_curr_s) {
         b->injd[b->n_injd++] = d->inj[0];
         d->inj[0] = d->inj[--d->n_inj];
-        inj_sift_down(d->inj, d->n_inj, 0);
+        inj_sift_down(d->inj, d->n_inj, 0, &d->queue_moves);
     }
     if (b->n_sched > 1)
         qsort(b->sched, b->n_sched, sizeof *b->sched, by_index);

@@ -73,8 +73,14 @@ double f16di_surface_travel_rad(int surface)
 f16d_status f16di_dmg_check_physical(f16d_damage *d, const double *f, double dm, const double dr[3],
                                      const double dJ[6], const char *what)
 {
+    return f16di_check_physical(&d->ac, d, f, dm, dr, dJ, what);
+}
+
+f16d_status f16di_check_physical(const f16d_aircraft *ac, f16d_damage *d, const double *f,
+                                 double dm, const double dr[3], const double dJ[6],
+                                 const char *what)
+{
     static const char *const axis = "xyz";
-    const f16d_aircraft *ac = &d->ac;
     f16d_mass_sums s;
     double J[6], lo[3], hi[3];
     f16di_mass_sums_eval(ac, f, dm, dr, dJ, &s);
