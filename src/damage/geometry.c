@@ -88,6 +88,19 @@ static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f
         f16di_json_errf(err, err_len, "%s: field 'name' is empty", ctx);
         return F16D_E_PARSE;
     }
+    /* A name becomes a property path component (damage/section/NAME/loss)
+     * and a CSV header field: a '/' would split the path, a comma, a quote
+     * or a line break would split the header (issue 12, item 15). */
+    for (const char *c = s->name; *c; c++) {
+        const unsigned char ch = (unsigned char)*c;
+        if (ch < 0x20 || ch == 0x7f || ch == ',' || ch == '"' || ch == '/') {
+            f16di_json_errf(err, err_len,
+                            "%s: field 'name': character 0x%02x at byte %zu is not allowed in a "
+                            "section name (no control characters, ',', '\"' or '/')",
+                            ctx, ch, (size_t)(c - s->name));
+            return F16D_E_PARSE;
+        }
+    }
     snprintf(ctx, sizeof ctx, "%s: section '%s'", src, s->name);
     if ((st = f16di_json_check_fields(js, fields, ctx, err, err_len)) != F16D_OK)
         return st;
