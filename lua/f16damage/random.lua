@@ -24,7 +24,16 @@ function M.montecarlo(o)
   assert(type(o.setup) == "function", "montecarlo: setup(seed) -> sim required")
   assert(type(o.measure) == "function", "montecarlo: measure(sim, summary) -> number required")
   local n = o.n or 10
+  -- a count or seed that is no whole number would loop for ever or reach
+  -- the C side as a float (issue 12, item 3): refused, naming the value
+  if type(n) ~= "number" or n ~= math.floor(n) or n < 1 or n > 1000000 then
+    error(("montecarlo: n must be a whole number 1..1000000, got %s"):format(tostring(n)), 2)
+  end
   local seed0 = o.seed or require("f16damage").seed()
+  if math.tointeger(seed0) == nil or seed0 < 0 then
+    error(("montecarlo: seed must be a non-negative integer, got %s"):format(tostring(seed0)), 2)
+  end
+  n, seed0 = math.tointeger(n), math.tointeger(seed0)
   local values, profiles = {}, {}
   for i = 1, n do
     local seed = seed0 + i - 1

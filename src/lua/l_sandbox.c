@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <lualib.h>
 
@@ -288,6 +289,41 @@ static int safe_randomseed(lua_State *L)
     return 0;
 }
 
+/* package.searchpath without opening anything: Lua's own fopen()s each
+ * candidate to see whether it is readable, and opening a FIFO blocks until
+ * a writer comes (issue 12, item 9). The first candidate that exists is
+ * the module (the loader then refuses one that is not a regular file).
+ * Returns 1 with the file name pushed, or 0 with the "no file" lines. */
+static int find_module(lua_State *L, const char *name, const char *path)
+{
+    const char *modname = luaL_gsub(L, name, ".", "/"); /* modname */
+    lua_pushliteral(L, "");                              /* modname tried */
+    while (*path) {
+        size_t len = strcspn(path, ";");
+        lua_pushlstring(L, path, len); /* modname tried template */
+        const char *file = luaL_gsub(L, lua_tostring(L, -1), "?", modname);
+        struct stat sb;
+        if (stat(file, &sb) == 0) {
+            lua_replace(L, -4); /* file tried template */
+            lua_pop(L, 2);
+            return 1;
+        }
+        lua_pushfstring(L, "\n\tno file '%s'", file); /* modname tried template file msg */
+        lua_replace(L, -3);
+        lua_pop(L, 1);
+        lua_concat(L, 2); /* modname tried */
+        path += len;
+        if (*path == ';')
+            path++;
+    }
+    size_t n;
+    const char *t = lua_tolstring(L, -1, &n);
+    lua_pushlstring(L, n >= 2 ? t + 2 : t, n >= 2 ? n - 2 : n); /* as searchpath's: no first "\n\t" */
+    lua_replace(L, -3);
+    lua_pop(L, 1);
+    return 0;
+}
+
 /* package.searchers[2]: Lua text files on package.path. */
 static int search_lua_text(lua_State *L)
 {
@@ -297,13 +333,13 @@ static int search_lua_text(lua_State *L)
                         name);
         return 1;
     }
-    lua_getfield(L, lua_upvalueindex(1), "searchpath");
-    lua_pushstring(L, name);
     lua_getfield(L, lua_upvalueindex(1), "path");
-    lua_call(L, 2, 2);
-    if (lua_isnil(L, -2))
+    const char *path = lua_tostring(L, -1);
+    if (path == NULL)
+        return luaL_error(L, "package.path must be a string");
+    if (!find_module(L, name, path))
         return 1; /* the "no file" message */
-    const char *file = lua_tostring(L, -2);
+    const char *file = lua_tostring(L, -1);
     if (f16di_lua_load_text_file(L, file) != LUA_OK)
         return luaL_error(L, "error loading module '%s' from '%s':\n\t%s", name, file,
                           lua_tostring(L, -1));
