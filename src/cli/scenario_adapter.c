@@ -144,6 +144,10 @@ int scen_limits_from_args(const char *cmdname, const scen_limit_args *a, const c
  * could not be interrupted in time. The outputs in flight become
  * *.incomplete (their final names removed), a worker reports a budget
  * error to its runner, and the process exits 3. */
+static const char teardown_marker[] =
+    "{\"complete\": false, \"stop\": \"hard_stop\", \"error\": \"the run ended, then the "
+    "script's finalizers could not be stopped (stopped hard)\"}\n";
+
 static void hard_stop(void *user)
 {
     static const char msg[] =
@@ -292,7 +296,14 @@ void scen_run_file(const char *path, const scen_options *opt, scen_outcome *out)
     if (st == F16D_OK) /* loaded and, for a scenario, run to the end */
         collect_unused(eng, opt->sets, out);
     scen_current_engine = NULL;
+    /* Freeing runs the script's finalizers: one that never returns meets
+     * the hard stop, and the process fails (exit 3) after its outputs were
+     * committed; they must not then stay under their final names. */
+    int keep_csv = opt->csv_path ? f16di_atomic_guard_keep(NULL, opt->csv_path) : -1;
+    int keep_json = opt->json_path ? f16di_atomic_guard(NULL, opt->json_path, teardown_marker) : -1;
     f16d_lua_free(eng);
+    f16di_atomic_unguard(keep_csv);
+    f16di_atomic_unguard(keep_json);
 }
 
 void scen_outcome_free(scen_outcome *out)

@@ -52,7 +52,7 @@ static char *display_path(const char *root, const char *path)
 /* ------------------------------------------------------------- the emergency table */
 /* What a hard stop must do to the outputs in flight. Entries are filled,
  * then published by setting `state` last; the stop only reads them. */
-enum { SLOT_FREE = 0, SLOT_TEMP = 1, SLOT_GUARD = 2 };
+enum { SLOT_FREE = 0, SLOT_TEMP = 1, SLOT_GUARD = 2, SLOT_KEEP = 3 };
 #define N_SLOTS 32
 #define NAME_BYTES 256
 static const char incomplete_suffix[] = ".incomplete";
@@ -79,7 +79,7 @@ static int slot_take(void)
 static void slot_release(int i)
 {
     if (i >= 0 && i < N_SLOTS) {
-        int was_guard = slots[i].state == SLOT_GUARD;
+        int was_guard = slots[i].state == SLOT_GUARD || slots[i].state == SLOT_KEEP;
         slots[i].state = SLOT_FREE;
         if (was_guard)
             close(slots[i].dirfd);
@@ -105,7 +105,7 @@ void f16di_atomic_emergency(void)
 {
     for (int i = 0; i < N_SLOTS; i++) {
         slot *s = &slots[i];
-        if (s->state == SLOT_TEMP) {
+        if (s->state == SLOT_TEMP || s->state == SLOT_KEEP) {
             (void)renameat(s->dirfd, s->name, s->dirfd, s->incomplete);
         } else if (s->state == SLOT_GUARD) {
             (void)unlinkat(s->dirfd, s->name, 0);
@@ -499,9 +499,18 @@ int f16di_atomic_guard(const char *root, const char *path, const char *marker)
     return i;
 }
 
+int f16di_atomic_guard_keep(const char *root, const char *path)
+{
+    int i = f16di_atomic_guard(root, path, NULL);
+    if (i >= 0)
+        slots[i].state = SLOT_KEEP;
+    return i;
+}
+
 void f16di_atomic_unguard(int guard)
 {
-    if (guard >= 0 && guard < N_SLOTS && slots[guard].state == SLOT_GUARD)
+    if (guard >= 0 && guard < N_SLOTS &&
+        (slots[guard].state == SLOT_GUARD || slots[guard].state == SLOT_KEEP))
         slot_release(guard);
 }
 

@@ -83,6 +83,9 @@ int f16di_rename_suffix_in(const char *root, const char *path, const char *suffi
  * f16di_atomic_unguard, or -1 when the table is full or the directory
  * cannot be opened (the stop then leaves that name alone). */
 int f16di_atomic_guard(const char *root, const char *path, const char *marker);
+/* The same, but the stop renames root/path to "NAME.incomplete" (a file
+ * already complete whose process then fails keeps its content). */
+int f16di_atomic_guard_keep(const char *root, const char *path);
 void f16di_atomic_unguard(int guard);
 
 /* Async-signal-safe: renames every open temporary to its final name plus
