@@ -4,6 +4,7 @@
 # that is not marked "known:" fails. Environment (set by tests.cmake):
 #   F16DAMAGE     the CLI            HOSTILE_LOAD  the C-loader harness
 #   HOSTILE_DIR   this directory     WORK          a scratch directory
+#   CASES         the corpus file in HOSTILE_DIR (default cases.txt)
 # The 100 MB input and the tiny full tmpfs are made here, in WORK.
 set -u
 : "${F16DAMAGE:?}" "${HOSTILE_LOAD:?}" "${HOSTILE_DIR:?}" "${WORK:?}"
@@ -112,7 +113,7 @@ while IFS= read -r line; do
         echo "not ok $n - $file: $cmd: $why"
         sed 's/^/#   /' "$log.err" | head -n 8
     fi
-done < "$HOSTILE_DIR/cases.txt"
+done < "$HOSTILE_DIR/${CASES:-cases.txt}"
 
 echo "# hostile: $n cases: $pass passed, $fail failed, $xfail known failures, $xpass fixed known, $skip skipped"
 [ "$fail" -eq 0 ]

@@ -1,0 +1,6 @@
+-- issue 12, class 1
+local f16 = require "f16damage"
+local function trimmed() local sim = f16.sim {} sim:trim { altitude_m = 3000, airspeed_mps = 150 } return sim end
+local sim = trimmed()
+sim:on_step(function(s) local x <close> = setmetatable({}, { __close = function() sim:close() end }) end)
+sim:step(3)

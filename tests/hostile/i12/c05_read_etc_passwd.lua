@@ -1,0 +1,5 @@
+-- issue 12, class 5
+local f16 = require "f16damage"
+local function trimmed() local sim = f16.sim {} sim:trim { altitude_m = 3000, airspeed_mps = 150 } return sim end
+local sim = f16.sim {}
+sim:load_profile(f16.param("path", "/etc/passwd"))

@@ -1,0 +1,6 @@
+-- issue 12, class 6
+local f16 = require "f16damage"
+local function trimmed() local sim = f16.sim {} sim:trim { altitude_m = 3000, airspeed_mps = 150 } return sim end
+local sim = f16.sim {}
+local fn = function(t, u) return u end
+for i = 1, 1e6 do sim:control_logic("rudder", fn) end

@@ -1,0 +1,5 @@
+-- issue 12, class 11
+local f16 = require "f16damage"
+local function trimmed() local sim = f16.sim {} sim:trim { altitude_m = 3000, airspeed_mps = 150 } return sim end
+local sim = trimmed()
+sim:step(f16.param("n", 1e300))
