@@ -16,22 +16,8 @@ rm -rf "$WORK"
 mkdir -p "$WORK"
 F=$F16DAMAGE
 I=$HOSTILE_DIR/i12
-n=0 failed=0
-check() { # check CLASS WHAT STATUS(0 = ok)
-  n=$((n + 1))
-  if [ "$3" -eq 0 ]; then echo "ok $n - $1: $2"; else
-    echo "not ok $n - $1: $2"; failed=$((failed + 1))
-    [ -s "$WORK/err" ] && sed 's/^/#   /' "$WORK/err" | head -5
-  fi
-}
-# run WANT_RC CMD...: stdout -> $WORK/out, stderr -> $WORK/err, 60 s at most
-run() {
-  want=$1; shift
-  timeout 60 "$@" > "$WORK/out" 2> "$WORK/err"
-  rc=$?
-  [ "$rc" -eq "$want" ] && { [ "$rc" -eq 0 ] || [ -s "$WORK/err" ]; }
-}
-errhas() { grep -qF -- "$1" "$WORK/err"; }
+RUN_TIMEOUT=60
+. "$HOSTILE_DIR/checks.sh"
 finals() { find "$1" -type f ! -name '*.incomplete' 2> /dev/null | head -n 1; }
 # a long scenario (100 000 s of flight, a busy on_step) to stop while it runs
 cat > "$WORK/long.lua" <<'LUA'
