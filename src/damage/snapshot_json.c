@@ -231,8 +231,8 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
                     return st;
         }
         if (!(d->ac.base_mass_kg + ps->dm > 0.0))
-            return f16di_dmg_fail(d, F16D_E_INVALID_ARG, "%s: mass_delta_kg %g leaves no mass",
-                                 ctx, ps->dm);
+            return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
+                                 "%s: structural: mass_delta_kg %g leaves no mass", src, ps->dm);
     }
     return F16D_OK;
 }

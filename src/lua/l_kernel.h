@@ -27,7 +27,9 @@
  * analysis/analysis_json.h (l_analysis.c: the JSON trees the linearize and
  * analyze commands print, which the Lua results are made from),
  * io/file_check.h (l_sandbox.c: the library's one regular-file reader, so
- * scenario and module files are read like every other input) and
+ * scenario and module files are read like every other input), the same
+ * io/file_check.h (module.c: a misspelt scenario field's line is found by
+ * re-reading the scenario through that reader) and
  * common/names.h (l_kernel.c: the valid names and the nearest one that a
  * message about an unknown name lists). Each
  * l_X.h declares what l_X.c defines (l_engine.h: the engine that

@@ -7,7 +7,7 @@ target_link_libraries(f16d_hostile_load PRIVATE f16damage_internal m)
 f16d_warnings(f16d_hostile_load)
 if(TARGET f16damage_cli)
   add_test(NAME hostile_inputs COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/run.sh)
-  set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 600
+  set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 600 COST 45
     ENVIRONMENT "F16DAMAGE=$<TARGET_FILE:f16damage_cli>;HOSTILE_LOAD=$<TARGET_FILE:f16d_hostile_load>;HOSTILE_DIR=${CMAKE_CURRENT_LIST_DIR};WORK=${PROJECT_BINARY_DIR}/hostile_work")
 endif()
 # Issue 12's classes (issue12.txt, files in i12/): the same runner, a test of
@@ -15,7 +15,7 @@ endif()
 # links, FIFOs, signals or two processes.
 if(TARGET f16damage_cli)
   add_test(NAME hostile_issue12 COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/run.sh)
-  set_tests_properties(hostile_issue12 PROPERTIES TIMEOUT 600
+  set_tests_properties(hostile_issue12 PROPERTIES TIMEOUT 600 COST 45
     ENVIRONMENT "CASES=issue12.txt;F16DAMAGE=$<TARGET_FILE:f16damage_cli>;HOSTILE_LOAD=$<TARGET_FILE:f16d_hostile_load>;HOSTILE_DIR=${CMAKE_CURRENT_LIST_DIR};WORK=${PROJECT_BINARY_DIR}/hostile_issue12_work")
   add_test(NAME hostile_issue12_processes COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/issue12.sh)
   set_tests_properties(hostile_issue12_processes PROPERTIES TIMEOUT 300

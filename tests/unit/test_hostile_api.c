@@ -185,8 +185,12 @@ static void step_counts_that_do_not_fit_should_be_refused(void **state)
     assert_true(n == 9007199254740992ull || n == 9007199254740993ull);
     /* a count above 2^53 is refused (not a double's integer any more) */
     assert_int_not_equal(f16d_sim_steps_until(sim, 4.0 * 9007199254740992.0 * 0.01, &n), F16D_OK);
-    /* an ordinary end time: 0.5 s at 0.01 s is 50 steps, and they run */
+    /* an ordinary end time: 0.5 s at 0.01 s is 50 steps, and they run
+     * (from a trim: a sim has no hidden initial state) */
     assert_int_equal(f16d_sim_steps_until(sim, 0.5, &n), F16D_OK);
+    f16d_trim_request req = {3000.0, 150.0, 0.0, 0.0, 0, 0};
+    f16d_trim_result res;
+    assert_int_equal(f16d_sim_trim(sim, &req, &res), F16D_OK);
     assert_true(n == 50);
     assert_int_equal(f16d_sim_run_until(sim, 0.5), F16D_OK);
     assert_true(f16d_sim_step_count(sim) == 50);
@@ -321,6 +325,9 @@ static void host_callbacks_from_a_dead_coroutine_should_still_run(void **state)
     f16d_property_id id;
     assert_int_equal(f16d_damage_property_find(dmg, "damage/section/right_tip/loss", &id), F16D_OK);
     assert_int_equal(f16d_damage_property_set(dmg, id, 0.5, h.t_s), F16D_OK);
+    /* on_event runs when the binding reads the damage log: the next update */
+    int fired_now = 0;
+    assert_int_equal(f16d_lua_host_update(eng, h.t_s, h.t_s + 0.01, &fired_now), F16D_OK);
     if (f16d_lua_load_string(eng, "assert(fired == 2, 'fired ' .. fired)", "=check") != F16D_OK)
         fail_msg("%s", f16d_lua_errmsg(eng));
     f16d_lua_free(eng);
