@@ -54,7 +54,7 @@ typedef struct section {
 } section;
 
 static const section SECTIONS[] = {
-    {"plant", bench_plant},   {"steps", bench_steps}, {"lua", bench_lua},
+    {"plant", bench_plant},         {"steps", bench_steps}, {"lua", bench_lua},
     {"recompute", bench_recompute}, {"suite", bench_suite}, {"memory", bench_memory},
     {"batch", bench_batch},
 };
@@ -121,7 +121,8 @@ int main(int argc, char **argv)
     bench_set_fma_ns(0.5 * (fma_first + y1.median_ns));
 
     printf("# f16damage benchmark results%s\n\n", o.smoke ? " (SMOKE RUN: tiny counts, "
-                                                            "figures meaningless)" : "");
+                                                            "figures meaningless)"
+                                                          : "");
     printf("- date: %s\n", date);
     printf("- machine: %s, %d cores per socket, %ld logical CPUs online\n", cpu, cores, online);
     printf("- compiler: gcc %s, flags `%s` (library: CMake Release with the same flags)\n",
@@ -142,8 +143,8 @@ int main(int argc, char **argv)
     bench_print_table();
     int pass, miss, na;
     bench_verdict_counts(&pass, &miss, &na);
-    printf("\nTargets: %d PASS, %d MISS, %d n/a (informational; the machine is shared).\n",
-           pass, miss, na);
+    printf("\nTargets: %d PASS, %d MISS, %d n/a (informational; the machine is shared).\n", pass,
+           miss, na);
     printf("\nNotes:\n");
     bench_print_notes();
     return failed ? 1 : 0;

@@ -23,23 +23,23 @@
 #define BENCH_SPREAD_OK 0.05
 
 typedef struct bench_opts {
-    int smoke;              /* tiny iteration counts, one run each */
-    double scale;           /* iteration multiplier (1 full, tiny for smoke) */
-    const char *cli_path;   /* the f16damage tool, or NULL */
-    const char *only;       /* run only sections whose name contains this */
-    const char *python;     /* Debian's python3 for the Python row, or NULL */
+    int smoke;               /* tiny iteration counts, one run each */
+    double scale;            /* iteration multiplier (1 full, tiny for smoke) */
+    const char *cli_path;    /* the f16damage tool, or NULL */
+    const char *only;        /* run only sections whose name contains this */
+    const char *python;      /* Debian's python3 for the Python row, or NULL */
     const char *python_path; /* PYTHONPATH holding the built package f16damage */
-    const char *bench_dir;  /* where bench_python.py is */
+    const char *bench_dir;   /* where bench_python.py is */
 } bench_opts;
 
 /* One measured figure. */
 typedef struct bench_stat {
-    double median_ns;       /* per operation */
-    double spread;          /* (max - min) / median over the window */
-    double ratio;           /* median of per-run (time per op / ns per FMA right after) */
+    double median_ns; /* per operation */
+    double spread;    /* (max - min) / median over the window */
+    double ratio;     /* median of per-run (time per op / ns per FMA right after) */
     double ratio_spread;
     int runs;
-    int stable;             /* spread < 5 % reached before the cap */
+    int stable; /* spread < 5 % reached before the cap */
 } bench_stat;
 
 /* A batch runner: performs `iters` operations, returns the elapsed time in

@@ -114,9 +114,9 @@ static int build_plant(int n, f16d_physics physics, f16d_plant *p)
     if (bench_apply_case(d, n) != 0)
         goto done;
     if (f16di_plant_apply_effects(p, f16di_damage_effects_of(d), &healthy,
-                                 physics == F16D_PHYSICS_CONSISTENT ? F16D_REFGEOM_BASE
-                                                                    : F16D_REFGEOM_EFFECTIVE,
-                                 F16D_XCGR, 0) != F16D_OK)
+                                  physics == F16D_PHYSICS_CONSISTENT ? F16D_REFGEOM_BASE
+                                                                     : F16D_REFGEOM_EFFECTIVE,
+                                  F16D_XCGR, 0) != F16D_OK)
         goto done;
     rc = 0;
 done:
@@ -159,15 +159,15 @@ int bench_plant(const bench_opts *o)
     f16d_sim_free(dc.sim);
     if (bad)
         return -1;
-    bench_row_time("1c", "public f16d_sim_derivatives (validating), healthy", &st_api,
-                   "reference", BV_NONE);
+    bench_row_time("1c", "public f16d_sim_derivatives (validating), healthy", &st_api, "reference",
+                   BV_NONE);
     bench_note("1c - 1a = %.1f ns: argument validation and SI conversion of the public call",
                st_api.median_ns - st_h.median_ns);
     return 0;
 }
 
 /* ------------------------------------------------------------ steps */
-#define SCENARIO_STEPS 3000u  /* 30 s at dt = 0.01 */
+#define SCENARIO_STEPS 3000u /* 30 s at dt = 0.01 */
 #define EVENT_EVERY 100u
 
 typedef struct step_ctx {
@@ -359,11 +359,12 @@ static double rec_batch(void *ctx, uint64_t iters)
                 if (f16d_damage_apply(c->d, ev, 0.0) != F16D_OK)
                     return -1.0;
             } else if (c->mode == 1) {
-                c->d->f[c->idx[i % (uint64_t)c->n_sec]] = 1e-4 * (double)(i / (uint64_t)c->n_sec + 1);
+                c->d->f[c->idx[i % (uint64_t)c->n_sec]] =
+                    1e-4 * (double)(i / (uint64_t)c->n_sec + 1);
                 f16di_dmg_recompute(c->d);
             } else {
                 if (f16di_plant_apply_effects(&p, f16di_damage_effects_of(c->d), &c->healthy,
-                                             F16D_REFGEOM_EFFECTIVE, F16D_XCGR, 0) != F16D_OK)
+                                              F16D_REFGEOM_EFFECTIVE, F16D_XCGR, 0) != F16D_OK)
                     return -1.0;
                 acc += p.Jinv[0][0];
             }

@@ -38,29 +38,28 @@ int bench_lua(const bench_opts *o)
 
 /* The loop every case runs: n RK4 steps, back to the trim state every 200
  * steps like the C loop of 2a. NEW(case) makes a fresh sim. */
-static const char SETUP[] =
-    "local f = require 'f16damage'\n"
-    "F = f\n"
-    "local t = f.sim{dt = 0.01}\n"
-    "local tr = t:trim{altitude_m = 3000, airspeed_mps = 150}\n"
-    "TRIM, TRIMC = tr.state, tr.controls\n"
-    "t:close()\n"
-    "function NEW()\n"
-    "  if S then S:close() end\n"
-    "  S = f.sim{dt = 0.01}\n"
-    "  S:set_state(TRIM); S:set_controls(TRIMC)\n"
-    "  return S\n"
-    "end\n"
-    "function RUN(n)\n"
-    "  local s, st, done = S, TRIM, 0\n"
-    "  while done < n do\n"
-    "    local k = n - done\n"
-    "    if k > 200 then k = 200 end\n"
-    "    s:set_state(st)\n"
-    "    s:step(k)\n"
-    "    done = done + k\n"
-    "  end\n"
-    "end\n";
+static const char SETUP[] = "local f = require 'f16damage'\n"
+                            "F = f\n"
+                            "local t = f.sim{dt = 0.01}\n"
+                            "local tr = t:trim{altitude_m = 3000, airspeed_mps = 150}\n"
+                            "TRIM, TRIMC = tr.state, tr.controls\n"
+                            "t:close()\n"
+                            "function NEW()\n"
+                            "  if S then S:close() end\n"
+                            "  S = f.sim{dt = 0.01}\n"
+                            "  S:set_state(TRIM); S:set_controls(TRIMC)\n"
+                            "  return S\n"
+                            "end\n"
+                            "function RUN(n)\n"
+                            "  local s, st, done = S, TRIM, 0\n"
+                            "  while done < n do\n"
+                            "    local k = n - done\n"
+                            "    if k > 200 then k = 200 end\n"
+                            "    s:set_state(st)\n"
+                            "    s:step(k)\n"
+                            "    done = done + k\n"
+                            "  end\n"
+                            "end\n";
 
 static const char CASE_NONE[] = "NEW()\n";
 
@@ -100,14 +99,12 @@ static const char CASE_ON_STEP_PLAIN[] =
     "  return cmd\n"
     "end)\n";
 
-static const char CASE_ON_STEP_NIL[] =
-    "local s = NEW()\n"
-    "s:on_step(function(v) return nil end)\n";
+static const char CASE_ON_STEP_NIL[] = "local s = NEW()\n"
+                                       "s:on_step(function(v) return nil end)\n";
 
-static const char CASE_WHEN[] =
-    "local s = NEW()\n"
-    "s:when(function(v) return v.alpha_rad > 1.2 end,\n"
-    "       F.section_loss{section = 'left_tip', fraction = 1})\n";
+static const char CASE_WHEN[] = "local s = NEW()\n"
+                                "s:when(function(v) return v.alpha_rad > 1.2 end,\n"
+                                "       F.section_loss{section = 'left_tip', fraction = 1})\n";
 
 static const char CASE_LOGIC[] =
     "local s = NEW()\n"
@@ -201,8 +198,7 @@ static void budget_off_rows(const bench_opts *o, const bench_stat *st_none)
         run_chunk(c.eng, SETUP, "=bench_setup") != 0 ||
         run_chunk(c.eng, CASE_ON_STEP, "=bench_case") != 0 ||
         bench_measure(o, lua_batch, &c, o->smoke ? 2000u : 1000u, TARGET_MS, &st) != 0) {
-        bench_row_na("3i", "on_step extra per step, instruction budget off", "not measured",
-                     "");
+        bench_row_na("3i", "on_step extra per step, instruction budget off", "not measured", "");
         f16d_lua_free(c.eng);
         return;
     }
@@ -230,7 +226,7 @@ int bench_lua(const bench_opts *o)
         return 0;
     }
     enum { NCASE = 6 };
-    static const char *const code[NCASE] = {CASE_NONE, CASE_ON_STEP,       CASE_WHEN,
+    static const char *const code[NCASE] = {CASE_NONE,  CASE_ON_STEP,       CASE_WHEN,
                                             CASE_LOGIC, CASE_ON_STEP_PLAIN, CASE_ON_STEP_NIL};
     static const char *const what[NCASE] = {
         "Lua loop RK4, no callbacks (sim:step)",

@@ -334,10 +334,14 @@ void bench_note(const char *fmt, ...)
 static const char *verdict_name(bench_verdict v)
 {
     switch (v) {
-    case BV_PASS: return "PASS";
-    case BV_MISS: return "MISS";
-    case BV_NA: return "n/a";
-    case BV_NONE: break;
+    case BV_PASS:
+        return "PASS";
+    case BV_MISS:
+        return "MISS";
+    case BV_NA:
+        return "n/a";
+    case BV_NONE:
+        break;
     }
     return "";
 }
@@ -443,8 +447,7 @@ int bench_apply_case(struct f16d_damage *damage, int n_sections)
             ev.section_loss.loss_fraction = 0.3;
         }
         if (f16d_damage_apply(damage, &ev, 0.0) != F16D_OK) {
-            fprintf(stderr, "bench: damage case %d: %s\n", n_sections,
-                    f16d_damage_errmsg(damage));
+            fprintf(stderr, "bench: damage case %d: %s\n", n_sections, f16d_damage_errmsg(damage));
             return -1;
         }
     }

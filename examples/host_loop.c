@@ -19,23 +19,23 @@
 
 #include "f16damage.h"
 
-#define CHECK(cond, ...)                                                            \
-    do {                                                                            \
-        if (!(cond)) {                                                              \
-            fprintf(stderr, "host_loop: check failed: %s: ", #cond);                \
-            fprintf(stderr, __VA_ARGS__);                                           \
-            fputc('\n', stderr);                                                    \
-            failures++;                                                             \
-        }                                                                           \
+#define CHECK(cond, ...)                                                                           \
+    do {                                                                                           \
+        if (!(cond)) {                                                                             \
+            fprintf(stderr, "host_loop: check failed: %s: ", #cond);                               \
+            fprintf(stderr, __VA_ARGS__);                                                          \
+            fputc('\n', stderr);                                                                   \
+            failures++;                                                                            \
+        }                                                                                          \
     } while (0)
 
 static int failures = 0;
 
 /* The damage properties the host reads, found once by path. */
 enum { P_MASS, P_IXX, P_CG_Y, P_S, P_B, P_TIP, P_COUNT };
-static const char *const paths[P_COUNT] = {"inertia/mass-kg", "inertia/ixx-kgm2", "inertia/cg-y-m",
-                                           "metrics/Sw-m2", "metrics/bw-m",
-                                           "damage/section/left_tip/loss"};
+static const char *const paths[P_COUNT] = {"inertia/mass-kg", "inertia/ixx-kgm2",
+                                           "inertia/cg-y-m",  "metrics/Sw-m2",
+                                           "metrics/bw-m",    "damage/section/left_tip/loss"};
 
 /* The host's callback: one line per fired event. */
 static void on_event(void *user, const f16d_event_log_entry *e)
@@ -46,13 +46,14 @@ static void on_event(void *user, const f16d_event_log_entry *e)
 }
 
 /* A profile in the anchor system's JSON shape, added to a preset below. */
-static const char EXTRA_EVENTS[] =
-    "{\"events\": [\n"
-    " {\"trigger_time\": 10.0, \"event_type\": \"section_loss\",\n"
-    "  \"payload\": {\"section\": \"left_tip\", \"loss_fraction\": 1.0}, \"label\": \"left_tip_total_loss\"},\n"
-    " {\"trigger_time\": 12.0, \"event_type\": \"engine_failure\",\n"
-    "  \"payload\": {\"thrust_factor\": 0.5, \"hard_failure\": false}, \"label\": \"engine_half\"}\n"
-    "]}";
+static const char EXTRA_EVENTS[] = "{\"events\": [\n"
+                                   " {\"trigger_time\": 10.0, \"event_type\": \"section_loss\",\n"
+                                   "  \"payload\": {\"section\": \"left_tip\", \"loss_fraction\": "
+                                   "1.0}, \"label\": \"left_tip_total_loss\"},\n"
+                                   " {\"trigger_time\": 12.0, \"event_type\": \"engine_failure\",\n"
+                                   "  \"payload\": {\"thrust_factor\": 0.5, \"hard_failure\": "
+                                   "false}, \"label\": \"engine_half\"}\n"
+                                   "]}";
 
 int main(void)
 {
@@ -100,8 +101,8 @@ int main(void)
         fprintf(stderr, "host_loop: %s\n", f16d_damage_errmsg(dmg));
         return 1;
     }
-    printf("host_loop: %zu scheduled events, dt %.2f s, %.0f s\n",
-           f16d_damage_profile_count(dmg), dt, t_end);
+    printf("host_loop: %zu scheduled events, dt %.2f s, %.0f s\n", f16d_damage_profile_count(dmg),
+           dt, t_end);
 
     for (k = 0; k < n_steps; k++) {
         double t_prev = (double)k * dt, t_curr = (double)(k + 1) * dt;
@@ -168,8 +169,7 @@ int main(void)
 
     CHECK(fired_total == 3, "3 events (2 scheduled + 1 injected), got %d", fired_total);
     CHECK(callbacks == 3, "3 callbacks, got %d", callbacks);
-    CHECK(f16d_damage_log_count(dmg) == 3, "log has %zu entries",
-          f16d_damage_log_count(dmg));
+    CHECK(f16d_damage_log_count(dmg) == 3, "log has %zu entries", f16d_damage_log_count(dmg));
     CHECK(fabs(m_before - m_after - 100.0) < 1e-9, "mass drop %g kg, expected 100",
           m_before - m_after);
     CHECK(p_max > 1e-4, "a roll rate builds after the wing strike (|p| max %g)", p_max);

@@ -38,8 +38,8 @@ static void check_members(const f16d_json_ints *ix, const cJSON *node)
                 continue; /* a repeated key: the reader sees the first */
             uint64_t v = 0;
             char err[512] = "";
-            f16d_status st =
-                f16di_json_get_uint(ix, node, m->string, 0, UINT64_MAX, "fuzz", &v, err, sizeof err);
+            f16d_status st = f16di_json_get_uint(ix, node, m->string, 0, UINT64_MAX, "fuzz", &v,
+                                                 err, sizeof err);
             FUZZ_CHECK(st == F16D_OK || strstr(err, "fuzz: field '") == err, "message: %s", err);
             if (!cJSON_IsNumber(m))
                 continue;

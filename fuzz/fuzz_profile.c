@@ -60,12 +60,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         f16d_damage *d2 = NULL;
         char *again = NULL;
         if (f16d_damage_new(&d2, aircraft()) == F16D_OK) {
-            FUZZ_CHECK(f16d_damage_parse_profile(d2, after, strlen(after), "roundtrip") ==
-                           F16D_OK,
+            FUZZ_CHECK(f16d_damage_parse_profile(d2, after, strlen(after), "roundtrip") == F16D_OK,
                        "own profile JSON rejected: %s\n%s", f16d_damage_errmsg(d2), after);
             FUZZ_CHECK(f16d_damage_profile_json(d2, &again) == F16D_OK, "profile_json failed");
-            FUZZ_CHECK(strcmp(after, again) == 0, "round trip differs:\n%s\n---\n%s", after,
-                       again);
+            FUZZ_CHECK(strcmp(after, again) == 0, "round trip differs:\n%s\n---\n%s", after, again);
             f16d_free(again);
             f16d_damage_free(d2);
         }

@@ -24,8 +24,8 @@
 #include <sys/time.h>
 
 #include "f16damage.h"
-#include "fuzz_common.h"
 #include "f16damage_lua.h"
+#include "fuzz_common.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -116,8 +116,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     f16d_status st = f16d_lua_load_string(eng, code, "=fuzz");
     free(code);
     if (st != F16D_OK) {
-        FUZZ_CHECK(f16d_lua_errmsg(eng)[0] != '\0', "load failed (%d) without a message",
-                   (int)st);
+        FUZZ_CHECK(f16d_lua_errmsg(eng)[0] != '\0', "load failed (%d) without a message", (int)st);
     } else {
         (void)f16d_lua_scenario_name(eng);
         st = f16d_lua_load_string(eng, driver, "=driver");
@@ -125,8 +124,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             FUZZ_CHECK(strstr(f16d_lua_errmsg(eng), "FUZZ-INVARIANT") == NULL, "%s",
                        f16d_lua_errmsg(eng));
         /* The driver replaced the scenario: load the input again for the runner. */
-        if (f16d_lua_set_until(eng, 0.05) == F16D_OK && f16d_lua_set_outputs(eng, NULL, NULL) ==
-                                                            F16D_OK) {
+        if (f16d_lua_set_until(eng, 0.05) == F16D_OK &&
+            f16d_lua_set_outputs(eng, NULL, NULL) == F16D_OK) {
             (void)f16d_lua_load_string(eng, "return FUZZ_T", "=again");
             if (f16d_lua_is_scenario(eng)) {
                 st = f16d_lua_run_scenario(eng, 1);

@@ -46,13 +46,13 @@ extern "C" {
 #define F16D_VERSION_MINOR 1
 #define F16D_VERSION_PATCH 0
 /** MAJOR * 10000 + MINOR * 100 + PATCH, for #if F16D_VERSION_NUM >= 100 */
-#define F16D_VERSION_NUM                                                                   \
+#define F16D_VERSION_NUM                                                                           \
     (F16D_VERSION_MAJOR * 10000 + F16D_VERSION_MINOR * 100 + F16D_VERSION_PATCH)
 #define F16D_STRINGIFY_(x) #x
 #define F16D_STRINGIFY(x) F16D_STRINGIFY_(x)
 /** "MAJOR.MINOR.PATCH" */
-#define F16D_VERSION_STRING                                                                \
-    F16D_STRINGIFY(F16D_VERSION_MAJOR)                                                      \
+#define F16D_VERSION_STRING                                                                        \
+    F16D_STRINGIFY(F16D_VERSION_MAJOR)                                                             \
     "." F16D_STRINGIFY(F16D_VERSION_MINOR) "." F16D_STRINGIFY(F16D_VERSION_PATCH)
 
 /** The library's version string ("MAJOR.MINOR.PATCH"), of the library
@@ -63,20 +63,20 @@ F16D_API const char *f16d_version(void);
 /* Status codes                                                           */
 /* ===================================================================== */
 typedef enum f16d_status {
-    F16D_OK = 0,            /* success */
-    F16D_E_INVALID_ARG = 1, /* NULL, NaN, out-of-range or inconsistent argument */
-    F16D_E_UNKNOWN_NAME = 2,/* unknown section, surface, preset, property or mode */
-    F16D_E_PARSE = 3,       /* malformed input file or string */
-    F16D_E_IO = 4,          /* file could not be read or written */
-    F16D_E_NOMEM = 5,       /* allocation failed */
-    F16D_E_DIVERGED = 6,    /* the state became NaN/Inf */
+    F16D_OK = 0,                    /* success */
+    F16D_E_INVALID_ARG = 1,         /* NULL, NaN, out-of-range or inconsistent argument */
+    F16D_E_UNKNOWN_NAME = 2,        /* unknown section, surface, preset, property or mode */
+    F16D_E_PARSE = 3,               /* malformed input file or string */
+    F16D_E_IO = 4,                  /* file could not be read or written */
+    F16D_E_NOMEM = 5,               /* allocation failed */
+    F16D_E_DIVERGED = 6,            /* the state became NaN/Inf */
     F16D_E_TRIM_NO_CONVERGENCE = 7, /* trim did not converge */
-    F16D_E_TRIM_LIMIT = 8,  /* trim needs a control beyond its limit */
-    F16D_E_CALLBACK = 9,    /* a user callback reported an error */
-    F16D_E_STATE = 10,      /* operation not valid in the current state */
-    F16D_E_ENVELOPE = 11,   /* the state left the validity envelope (policy "stop") */
-    F16D_E_GROUND_IMPACT = 12 /* a step reached altitude <= 0 (ground policy "stop"): a
-                                 result of the flight, f16d_sim_last_stop says when and how */
+    F16D_E_TRIM_LIMIT = 8,          /* trim needs a control beyond its limit */
+    F16D_E_CALLBACK = 9,            /* a user callback reported an error */
+    F16D_E_STATE = 10,              /* operation not valid in the current state */
+    F16D_E_ENVELOPE = 11,           /* the state left the validity envelope (policy "stop") */
+    F16D_E_GROUND_IMPACT = 12       /* a step reached altitude <= 0 (ground policy "stop"): a
+                                       result of the flight, f16d_sim_last_stop says when and how */
 } f16d_status;
 
 /** A static, one-line description of a status code. Never NULL. */
@@ -106,7 +106,13 @@ typedef enum f16d_reference_geometry {
 } f16d_reference_geometry;
 
 /** Split-stab control indices (the specification's). */
-enum { F16D_U_STAB_LEFT = 0, F16D_U_STAB_RIGHT = 1, F16D_U_AILERON = 2, F16D_U_RUDDER = 3, F16D_U_COUNT = 4 };
+enum {
+    F16D_U_STAB_LEFT = 0,
+    F16D_U_STAB_RIGHT = 1,
+    F16D_U_AILERON = 2,
+    F16D_U_RUDDER = 3,
+    F16D_U_COUNT = 4
+};
 
 typedef enum f16d_event_type {
     F16D_EVENT_SECTION_LOSS = 0,
@@ -140,7 +146,8 @@ typedef struct f16d_event {
         double loss_fraction; /* f in [0, 1]; fractions never decrease */
     } section_loss;
     struct {
-        char surface[F16D_NAME_MAX]; /* stab_left, stab_right, aileron_left, aileron_right, rudder */
+        char
+            surface[F16D_NAME_MAX]; /* stab_left, stab_right, aileron_left, aileron_right, rudder */
         f16d_failure_mode mode;
         double jam_position_rad; /* used by mode jam */
         double efficiency;       /* eta in [0, 1], used by mode efficiency_loss */
@@ -151,29 +158,29 @@ typedef struct f16d_event {
     } engine_failure;
     struct {
         double mass_delta_kg;
-        double cg_shift_m[3];          /* x, y, z body axes */
-        double inertia_delta_kgm2[6];  /* xx, yy, zz, xy, xz, yz (products as +integral) */
+        double cg_shift_m[3];         /* x, y, z body axes */
+        double inertia_delta_kgm2[6]; /* xx, yy, zz, xy, xz, yz (products as +integral) */
     } structural_change;
 } f16d_event;
 
 /** Geometry and inertia data of one aircraft section (SI, body axes). */
 typedef struct f16d_section_info {
     char name[F16D_NAME_MAX];
-    char type[16];     /* wing, stab, vtail, control, fuselage */
-    char side[8];      /* left, right, center */
+    char type[16];               /* wing, stab, vtail, control, fuselage */
+    char side[8];                /* left, right, center */
     char control[F16D_NAME_MAX]; /* surface carried by the section, or "" */
     double area_m2, chord_m, mass_kg;
     double cg_m[3];
     double inertia_local_kgm2[6]; /* xx, yy, zz, xy, xz, yz about its own CG */
     double cl_alpha_per_rad, cd0, x_arm_m;
-    int is_balance;    /* the section whose data is derived at load time */
+    int is_balance; /* the section whose data is derived at load time */
 } f16d_section_info;
 
 /** Mass properties the plant uses (already base + (sum now - sum healthy)). */
 typedef struct f16d_mass_properties {
     double mass_kg;
-    double cg_m[3];               /* CG position relative to the healthy CG */
-    double inertia_kgm2[6];       /* xx, yy, zz, xy, xz, yz about the current CG */
+    double cg_m[3];         /* CG position relative to the healthy CG */
+    double inertia_kgm2[6]; /* xx, yy, zz, xy, xz, yz about the current CG */
 } f16d_mass_properties;
 
 /** Reference geometry: what the plant uses, and the specification's
@@ -184,7 +191,7 @@ typedef struct f16d_geometry {
     /* Section aggregates of the healthy aircraft: the specification's
      * S_base, b_base = 2 max|y_s|, cbar_base that normalise the deltas. */
     double sections_base_S_m2, sections_base_b_m, sections_base_cbar_m;
-    double base_S_m2, base_b_m, base_cbar_m;             /* the plant's healthy values */
+    double base_S_m2, base_b_m, base_cbar_m; /* the plant's healthy values */
 } f16d_geometry;
 
 /** The six dimensionless aerodynamic deltas of the specification
@@ -202,26 +209,26 @@ typedef struct f16d_aero_deltas {
  *  "seed" (which uses f16d_damage_deltas). Control power is separate:
  *  f16d_damage_surface_effectiveness. */
 typedef struct f16d_aero_shares {
-    int active;                 /* nonzero when any term below is nonzero */
+    int active; /* nonzero when any term below is nonzero */
     /* wings and stab halves: k_s = Cl_alpha,s A_s / sum (Cl_alpha A) */
-    double lift_lost;           /* sum f_s k_s: fraction of the lift removed */
-    double lift_lost_y_m;       /* sum f_s k_s y_s */
-    double lift_lost_x_m;       /* sum f_s k_s x_arm_s */
-    double roll_damping_lost;   /* sum f_s kp_s, kp_s ~ Cl_alpha,s A_s y_s^2 (Clp, Clr, Cnp) */
-    double pitch_damping_lost;  /* sum f_s kq_s, kq_s ~ Cl_alpha,s A_s x_arm_s^2 */
+    double lift_lost;          /* sum f_s k_s: fraction of the lift removed */
+    double lift_lost_y_m;      /* sum f_s k_s y_s */
+    double lift_lost_x_m;      /* sum f_s k_s x_arm_s */
+    double roll_damping_lost;  /* sum f_s kp_s, kp_s ~ Cl_alpha,s A_s y_s^2 (Clp, Clr, Cnp) */
+    double pitch_damping_lost; /* sum f_s kq_s, kq_s ~ Cl_alpha,s A_s x_arm_s^2 */
     /* every section: profile drag shares kd_s = CD0_s / sum CD0 */
-    double profile_drag_lost;   /* sum f_s kd_s */
+    double profile_drag_lost;     /* sum f_s kd_s */
     double profile_drag_lost_y_m; /* sum f_s kd_s y_s */
     /* wing sections: the specification's jagged edge, k_J f (1 - f) A_s */
     double jagged_drag_area_m2;   /* sum k_J f_s (1 - f_s) A_s */
     double jagged_drag_area_y_m3; /* sum k_J f_s (1 - f_s) A_s y_s */
     /* the fin (vtail sections): side-force slope k_vt = 0.40 /rad each, at
      * (x_arm, z) of the section */
-    double fin_lost_per_rad;    /* sum f_v k_vt */
-    double fin_lost_x_m, fin_lost_z_m;                    /* sum f_v k_vt x, z */
+    double fin_lost_per_rad;                               /* sum f_v k_vt */
+    double fin_lost_x_m, fin_lost_z_m;                     /* sum f_v k_vt x, z */
     double fin_lost_xx_m2, fin_lost_xz_m2, fin_lost_zz_m2; /* sum f_v k_vt x^2, x z, z^2 */
-    double fin_healthy_zz_m2;   /* sum k_vt z^2 of the healthy fin (its part of Clp) */
-    double fin_healthy_xz_m2;   /* sum k_vt x z of the healthy fin (its part of Clr, Cnp) */
+    double fin_healthy_zz_m2; /* sum k_vt z^2 of the healthy fin (its part of Clp) */
+    double fin_healthy_xz_m2; /* sum k_vt x z of the healthy fin (its part of Clr, Cnp) */
 } f16d_aero_shares;
 
 /** Engine damage state. */
@@ -241,22 +248,22 @@ typedef struct f16d_control_failure_info {
 
 /** One entry of the event log. */
 typedef struct f16d_event_log_entry {
-    double time_s;      /* the end of the step window in which it fired */
-    f16d_event event;   /* the event as applied */
-    char change[160];   /* what changed, human readable (e.g. "left_tip 0 -> 1") */
+    double time_s;    /* the end of the step window in which it fired */
+    f16d_event event; /* the event as applied */
+    char change[160]; /* what changed, human readable (e.g. "left_tip 0 -> 1") */
 } f16d_event_log_entry;
 
 /** Parameters of the seeded random profile generator. */
 typedef struct f16d_random_spec {
-    double t_min_s, t_max_s;       /* trigger time range */
+    double t_min_s, t_max_s;           /* trigger time range */
     double severity_min, severity_max; /* loss fraction range */
     unsigned events_min, events_max;   /* events per profile */
-    unsigned type_mask;            /* bit (1u << f16d_event_type); 0 = all */
-    const char *const *sections;   /* allowed sections, NULL = all but the balance */
+    unsigned type_mask;                /* bit (1u << f16d_event_type); 0 = all */
+    const char *const *sections;       /* allowed sections, NULL = all but the balance */
     size_t n_sections;
-    const char *const *surfaces;   /* allowed surfaces, NULL = all */
+    const char *const *surfaces; /* allowed surfaces, NULL = all */
     size_t n_surfaces;
-    unsigned mode_mask;            /* bit (1u << f16d_failure_mode); 0 = jam|efficiency|lost|free */
+    unsigned mode_mask; /* bit (1u << f16d_failure_mode); 0 = jam|efficiency|lost|free */
 } f16d_random_spec;
 
 /* ===================================================================== */
@@ -268,12 +275,12 @@ typedef struct f16d_aircraft f16d_aircraft;
 F16D_API f16d_status f16d_aircraft_new_default(f16d_aircraft **out);
 /** Load a section geometry from a JSON file. On failure *out is untouched
  *  and errmsg (if non-NULL) receives "file:line:col: section 'x': field 'y': ...". */
-F16D_API f16d_status f16d_aircraft_load_json(f16d_aircraft **out, const char *path,
-                                              char *errmsg, size_t errmsg_len);
+F16D_API f16d_status f16d_aircraft_load_json(f16d_aircraft **out, const char *path, char *errmsg,
+                                             size_t errmsg_len);
 /** The same from a JSON text; `source_name` names it in messages. */
 F16D_API f16d_status f16d_aircraft_parse_json(f16d_aircraft **out, const char *json, size_t len,
-                                               const char *source_name, char *errmsg,
-                                               size_t errmsg_len);
+                                              const char *source_name, char *errmsg,
+                                              size_t errmsg_len);
 F16D_API void f16d_aircraft_free(f16d_aircraft *aircraft);
 F16D_API size_t f16d_aircraft_section_count(const f16d_aircraft *aircraft);
 /** Section i (geometry order). Returns F16D_E_INVALID_ARG for i out of range. */
@@ -318,7 +325,8 @@ F16D_API f16d_status f16d_damage_schedule(f16d_damage *damage, const f16d_event 
  *  <= t_prev of that update, in that update (it is due). */
 F16D_API f16d_status f16d_damage_inject(f16d_damage *damage, const f16d_event *event);
 F16D_API size_t f16d_damage_profile_count(const f16d_damage *damage);
-F16D_API f16d_status f16d_damage_profile_event(const f16d_damage *damage, size_t i, f16d_event *out);
+F16D_API f16d_status f16d_damage_profile_event(const f16d_damage *damage, size_t i,
+                                               f16d_event *out);
 /** Removes the scheduled profile and pending injected events (not the state). */
 F16D_API void f16d_damage_clear_profile(f16d_damage *damage);
 /** Loads a profile JSON file ({"events": [...]}) replacing the profile;
@@ -343,9 +351,8 @@ F16D_API const char *f16d_preset_name(size_t i);
 F16D_API f16d_status f16d_damage_preset_stab_efficiency_step(f16d_damage *damage, double t_s,
                                                              double mu, const char *surface);
 F16D_API f16d_status f16d_damage_preset_aileron_schedule(f16d_damage *damage, double t_start_s,
-                                                         double dt_between_s,
-                                                         const double *levels, size_t n_levels,
-                                                         const char *surface);
+                                                         double dt_between_s, const double *levels,
+                                                         size_t n_levels, const char *surface);
 F16D_API f16d_status f16d_damage_preset_rudder_loss(f16d_damage *damage, double t_s);
 /** Replaces the profile with a seeded random one (same seed, same profile
  *  on every machine). spec NULL = defaults. */
@@ -415,8 +422,8 @@ F16D_API f16d_status f16d_damage_deltas(const f16d_damage *damage, double alpha_
 F16D_API f16d_status f16d_damage_aero_shares(const f16d_damage *damage, f16d_aero_shares *out);
 /** Maps a command vector (n = 4 split-stab or 3 legacy) to the effective
  *  one through the control failures, at time t. u_eff may equal u_cmd. */
-F16D_API f16d_status f16d_damage_map_controls(f16d_damage *damage, double t_s,
-                                              const double *u_cmd, size_t n, double *u_eff);
+F16D_API f16d_status f16d_damage_map_controls(f16d_damage *damage, double t_s, const double *u_cmd,
+                                              size_t n, double *u_eff);
 /** Aerodynamic effectiveness of each control channel (split-stab order);
  *  1.0 under physics "seed", (1 - f_s) of a carrying section under
  *  "consistent" (the rudder's also times (1 - f_v) of the fin). A host
@@ -476,10 +483,13 @@ typedef struct f16d_state {
 #define F16D_STATE_COUNT 17
 /** The members of f16d_state in their order, for code that walks them:
  *  #define X(m) ... ; F16D_STATE_MEMBERS(X) */
-#define F16D_STATE_MEMBERS(X)                                                                  \
-    X(airspeed_mps) X(alpha_rad) X(beta_rad) X(phi_rad) X(theta_rad) X(psi_rad) X(p_rps)     \
-        X(q_rps) X(r_rps) X(north_m) X(east_m) X(altitude_m) X(power_pct) X(stab_left_rad)  \
-            X(stab_right_rad) X(aileron_rad) X(rudder_rad)
+/* Kept out of clang-format: it re-wraps this list differently on each pass. */
+/* clang-format off */
+#define F16D_STATE_MEMBERS(X)                                                        \
+    X(airspeed_mps) X(alpha_rad) X(beta_rad) X(phi_rad) X(theta_rad) X(psi_rad)      \
+    X(p_rps) X(q_rps) X(r_rps) X(north_m) X(east_m) X(altitude_m) X(power_pct)       \
+    X(stab_left_rad) X(stab_right_rad) X(aileron_rad) X(rudder_rad)
+/* clang-format on */
 
 /** Commands: throttle in [0, 1], surface commands in rad. */
 typedef struct f16d_controls {
@@ -490,13 +500,13 @@ typedef struct f16d_controls {
 /** Forces, moments and coefficients of the last derivative evaluation. */
 typedef struct f16d_outputs {
     double mach, qbar_Pa, thrust_N, thrust_base_N;
-    double force_body_N[3];     /* total aero + thrust, body axes */
-    double moment_body_Nm[3];   /* about the current CG */
+    double force_body_N[3];        /* total aero + thrust, body axes */
+    double moment_body_Nm[3];      /* about the current CG */
     double CX, CY, CZ, Cl, Cm, Cn; /* body coefficients in use (base + deltas + damping) */
-    f16d_aero_deltas deltas;    /* the damage increments in use, in the specification's
-                                   names: its deltas under physics "seed", the lost
-                                   shares at this state under "consistent" */
-    double nz_g;                /* normal load factor, positive up */
+    f16d_aero_deltas deltas;       /* the damage increments in use, in the specification's
+                                      names: its deltas under physics "seed", the lost
+                                      shares at this state under "consistent" */
+    double nz_g;                   /* normal load factor, positive up */
 } f16d_outputs;
 
 /** What a step that reaches altitude <= 0 does. */
@@ -512,9 +522,9 @@ typedef struct f16d_sim_config {
     f16d_controls_layout controls_layout;
     f16d_physics physics;
     f16d_reference_geometry reference_geometry;
-    int constant_airspeed;         /* nonzero: airspeed held (thrust still computed) */
-    double xcg;                    /* CG as a fraction of cbar; default 0.35 */
-    f16d_ground_policy ground;     /* default F16D_GROUND_STOP */
+    int constant_airspeed;     /* nonzero: airspeed held (thrust still computed) */
+    double xcg;                /* CG as a fraction of cbar; default 0.35 */
+    f16d_ground_policy ground; /* default F16D_GROUND_STOP */
 } f16d_sim_config;
 
 F16D_API void f16d_sim_config_default(f16d_sim_config *cfg);
@@ -568,9 +578,9 @@ F16D_API void f16d_sim_reset_time(f16d_sim *sim);
 /* --- validity envelope --- */
 /** What a step does when the state leaves the model's validity envelope. */
 typedef enum f16d_envelope_policy {
-    F16D_ENVELOPE_WARN = 0,   /* warn once per quantity (callback), go on (default) */
-    F16D_ENVELOPE_STOP = 1,   /* stop with F16D_E_ENVELOPE, keeping the last state inside */
-    F16D_ENVELOPE_IGNORE = 2  /* no check */
+    F16D_ENVELOPE_WARN = 0,  /* warn once per quantity (callback), go on (default) */
+    F16D_ENVELOPE_STOP = 1,  /* stop with F16D_E_ENVELOPE, keeping the last state inside */
+    F16D_ENVELOPE_IGNORE = 2 /* no check */
 } f16d_envelope_policy;
 
 /** Quantities of the envelope (bits of f16d_sim_envelope_violations). */
@@ -609,8 +619,7 @@ typedef struct f16d_warning_info {
     char quantity[32];
     double value;
 } f16d_warning_info;
-F16D_API f16d_status f16d_sim_warning_info(const f16d_sim *sim, size_t i,
-                                           f16d_warning_info *out);
+F16D_API f16d_status f16d_sim_warning_info(const f16d_sim *sim, size_t i, f16d_warning_info *out);
 
 /* --- stepping --- */
 /** n steps of dt: update damage for (t, t+dt], map controls, integrate. */
@@ -626,15 +635,15 @@ F16D_API f16d_status f16d_sim_steps_until(f16d_sim *sim, double t_end_s, uint64_
 
 /** Why the last f16d_sim_step or f16d_sim_run_until call ended. */
 typedef struct f16d_stop {
-    f16d_status status;  /* F16D_OK: it completed; else what it returned */
-    char quantity[32];   /* the f16d_state member that became non-finite (F16D_E_DIVERGED)
-                            or left the envelope (F16D_E_ENVELOPE: alpha_rad, beta_rad,
-                            airspeed_mps, altitude_m); altitude_m for F16D_E_GROUND_IMPACT;
-                            "" otherwise */
-    double time_s;       /* the time and step count of the last finite state (the sim */
-    uint64_t steps;      /* keeps it after a failed step); when it completed, the current */
-    f16d_state last_state; /* ones, and the current state. A ground impact keeps the step
-                              that reached the ground: its end, and the state there */
+    f16d_status status;         /* F16D_OK: it completed; else what it returned */
+    char quantity[32];          /* the f16d_state member that became non-finite (F16D_E_DIVERGED)
+                                   or left the envelope (F16D_E_ENVELOPE: alpha_rad, beta_rad,
+                                   airspeed_mps, altitude_m); altitude_m for F16D_E_GROUND_IMPACT;
+                                   "" otherwise */
+    double time_s;              /* the time and step count of the last finite state (the sim */
+    uint64_t steps;             /* keeps it after a failed step); when it completed, the current */
+    f16d_state last_state;      /* ones, and the current state. A ground impact keeps the step
+                                   that reached the ground: its end, and the state there */
     double impact_time_s;       /* F16D_E_GROUND_IMPACT: when altitude crossed 0 (linear */
     double impact_vertical_mps; /* in the step) and the vertical speed there (< 0: down) */
 } f16d_stop;
@@ -647,8 +656,7 @@ F16D_API f16d_status f16d_sim_last_stop(const f16d_sim *sim, f16d_stop *out);
  *  section in geometry order, then the thrust factor (0 on a hard failure).
  *  n must be >= F16D_STATE_COUNT + section count + 1; *written (may be
  *  NULL) receives the length. */
-F16D_API f16d_status f16d_sim_observation(f16d_sim *sim, double *obs, size_t n,
-                                          size_t *written);
+F16D_API f16d_status f16d_sim_observation(f16d_sim *sim, double *obs, size_t n, size_t *written);
 /** Outputs (forces, moments, coefficients) at the current state. */
 F16D_API f16d_status f16d_sim_outputs(f16d_sim *sim, f16d_outputs *out);
 
@@ -664,18 +672,18 @@ F16D_API f16d_status f16d_sim_derivatives(f16d_sim *sim, const f16d_state *state
 /* --- trim --- */
 typedef struct f16d_trim_request {
     double altitude_m, airspeed_mps;
-    double gamma_rad;        /* flight-path angle */
-    double turn_rate_rps;    /* psi_dot; 0 = wings-level */
-    int free_bank;           /* damaged straight flight: solve bank with beta = 0 */
-    int split_stab;          /* damaged: solve the two stab halves separately */
+    double gamma_rad;     /* flight-path angle */
+    double turn_rate_rps; /* psi_dot; 0 = wings-level */
+    int free_bank;        /* damaged straight flight: solve bank with beta = 0 */
+    int split_stab;       /* damaged: solve the two stab halves separately */
 } f16d_trim_request;
 
 typedef struct f16d_trim_result {
     f16d_state state;
     f16d_controls controls;
-    double residual;         /* norm of the weighted state-derivative residual */
-    f16d_status status;      /* F16D_OK, ..._NO_CONVERGENCE or ..._TRIM_LIMIT */
-    char limit[256];         /* which limit was hit, or why it did not converge, or "" */
+    double residual;    /* norm of the weighted state-derivative residual */
+    f16d_status status; /* F16D_OK, ..._NO_CONVERGENCE or ..._TRIM_LIMIT */
+    char limit[256];    /* which limit was hit, or why it did not converge, or "" */
     int iterations;
 } f16d_trim_result;
 
@@ -726,13 +734,26 @@ F16D_API f16d_status f16d_jacobian(const f16d_jacobian_problem *p, double *A, do
 #define F16D_LIN_STATES 13
 #define F16D_LIN_INPUTS 5
 enum {
-    F16D_LIN_AIRSPEED = 0, F16D_LIN_ALPHA = 1, F16D_LIN_BETA = 2, F16D_LIN_PHI = 3,
-    F16D_LIN_THETA = 4, F16D_LIN_PSI = 5, F16D_LIN_P = 6, F16D_LIN_Q = 7, F16D_LIN_R = 8,
-    F16D_LIN_NORTH = 9, F16D_LIN_EAST = 10, F16D_LIN_ALTITUDE = 11, F16D_LIN_POWER = 12
+    F16D_LIN_AIRSPEED = 0,
+    F16D_LIN_ALPHA = 1,
+    F16D_LIN_BETA = 2,
+    F16D_LIN_PHI = 3,
+    F16D_LIN_THETA = 4,
+    F16D_LIN_PSI = 5,
+    F16D_LIN_P = 6,
+    F16D_LIN_Q = 7,
+    F16D_LIN_R = 8,
+    F16D_LIN_NORTH = 9,
+    F16D_LIN_EAST = 10,
+    F16D_LIN_ALTITUDE = 11,
+    F16D_LIN_POWER = 12
 };
 enum {
-    F16D_LIN_THROTTLE = 0, F16D_LIN_STAB_LEFT = 1, F16D_LIN_STAB_RIGHT = 2,
-    F16D_LIN_AILERON = 3, F16D_LIN_RUDDER = 4
+    F16D_LIN_THROTTLE = 0,
+    F16D_LIN_STAB_LEFT = 1,
+    F16D_LIN_STAB_RIGHT = 2,
+    F16D_LIN_AILERON = 3,
+    F16D_LIN_RUDDER = 4
 };
 
 /** "airspeed_mps", "alpha_rad", ... "power_pct"; NULL out of range. */
@@ -743,10 +764,10 @@ F16D_API const char *f16d_lin_input_name(size_t i);
 
 /** Jacobians of the plant at a point, SI: xdot ~ xdot0 + A dx + B du. */
 typedef struct f16d_linearization {
-    double A[F16D_LIN_STATES][F16D_LIN_STATES]; /* A[i][j] = d xdot_i / d x_j */
-    double B[F16D_LIN_STATES][F16D_LIN_INPUTS]; /* B[i][k] = d xdot_i / d u_k */
+    double A[F16D_LIN_STATES][F16D_LIN_STATES];      /* A[i][j] = d xdot_i / d x_j */
+    double B[F16D_LIN_STATES][F16D_LIN_INPUTS];      /* B[i][k] = d xdot_i / d u_k */
     double x0[F16D_LIN_STATES], u0[F16D_LIN_INPUTS]; /* the point */
-    double xdot0[F16D_LIN_STATES];   /* derivatives at the point (~0 at a trim) */
+    double xdot0[F16D_LIN_STATES];                   /* derivatives at the point (~0 at a trim) */
     double step_x[F16D_LIN_STATES], step_u[F16D_LIN_INPUTS]; /* the steps used */
 } f16d_linearization;
 
@@ -759,8 +780,7 @@ F16D_API f16d_status f16d_sim_linearize(f16d_sim *sim, f16d_linearization *out);
 /** The same at a given state and surface positions (controls' surfaces;
  *  the state's actuator members are ignored). */
 F16D_API f16d_status f16d_sim_linearize_at(f16d_sim *sim, const f16d_state *state,
-                                           const f16d_controls *controls,
-                                           f16d_linearization *out);
+                                           const f16d_controls *controls, f16d_linearization *out);
 
 /** One mode of A (a real eigenvalue or a conjugate pair, listed once). */
 #define F16D_MODE_NAME_MAX 16
@@ -770,7 +790,7 @@ typedef struct f16d_mode {
      * roll_spiral, or coupled (longitudinal and lateral content both at
      * least coupling_threshold of the mode) */
     char name[F16D_MODE_NAME_MAX];
-    char nearest[F16D_MODE_NAME_MAX]; /* the classical name by the larger content */
+    char nearest[F16D_MODE_NAME_MAX];    /* the classical name by the larger content */
     double eigenvalue_re, eigenvalue_im; /* 1/s; im >= 0 */
     double damping_ratio;                /* -re / |lambda| (+-1 for a real root) */
     double natural_frequency_rps;        /* |lambda| */
@@ -809,20 +829,19 @@ F16D_API f16d_status f16d_linearization_modes(const f16d_linearization *lin, f16
  *  at which 1 g level flight is possible with alpha inside the tables'
  *  -10..45 deg at full thrust, to Mach 1 (the engine tables' range).
  *  Uses the sim's aircraft healthy; on failure errmsg names the value. */
-F16D_API f16d_status f16d_sim_airspeed_range(f16d_sim *sim, double altitude_m,
-                                             double *min_mps, double *max_mps, char *errmsg,
-                                             size_t errmsg_len);
+F16D_API f16d_status f16d_sim_airspeed_range(f16d_sim *sim, double altitude_m, double *min_mps,
+                                             double *max_mps, char *errmsg, size_t errmsg_len);
 
 typedef void (*f16d_progress_callback)(void *user, size_t done, size_t total);
 
 typedef struct f16d_analysis_request {
-    double altitude_m;                 /* default 3000 */
+    double altitude_m; /* default 3000 */
     /* sweep: both 0 = the model's range at the altitude (airspeed_range) */
     double airspeed_min_mps, airspeed_max_mps;
-    double airspeed_step_mps;          /* > 0; default 5 */
-    double usage_margin_pct;           /* controllable: every surface <= this % of its limit; 90 */
-    double resolution_mps;             /* the minimum airspeed is bisected to this; 0.1 */
-    f16d_progress_callback progress;   /* may be NULL */
+    double airspeed_step_mps;        /* > 0; default 5 */
+    double usage_margin_pct;         /* controllable: every surface <= this % of its limit; 90 */
+    double resolution_mps;           /* the minimum airspeed is bisected to this; 0.1 */
+    f16d_progress_callback progress; /* may be NULL */
     void *progress_user;
 } f16d_analysis_request;
 
@@ -839,15 +858,15 @@ typedef struct f16d_authority {
 
 #define F16D_BINDING_MAX 24
 typedef struct f16d_trim_point {
-    int free_bank;              /* 0: wings level with sideslip; 1: bank free, beta 0 */
+    int free_bank; /* 0: wings level with sideslip; 1: bank free, beta 0 */
     f16d_trim_result trim;
     double usage_pct[F16D_U_COUNT]; /* |surface| / limit x 100, split-stab order */
     double throttle_pct;
     double max_usage_pct;
-    int has_modes;              /* trim status ok: authority and modes are filled */
+    int has_modes; /* trim status ok: authority and modes are filled */
     f16d_authority authority;
     f16d_modes modes;
-    int controllable;           /* status ok and every surface <= the margin */
+    int controllable; /* status ok and every surface <= the margin */
     /* "" when controllable, else the binding limit: stab_left, stab_right,
      * aileron, rudder, throttle, alpha or no_convergence */
     char binding[F16D_BINDING_MAX];
@@ -856,12 +875,12 @@ typedef struct f16d_trim_point {
 
 typedef struct f16d_analysis_point {
     double airspeed_mps;
-    f16d_trim_point trim[2];    /* [0] wings level with sideslip, [1] free bank */
+    f16d_trim_point trim[2]; /* [0] wings level with sideslip, [1] free bank */
 } f16d_analysis_point;
 
 typedef struct f16d_min_airspeed {
-    int found;                  /* 0: not controllable anywhere in the range */
-    double airspeed_mps;        /* the minimum (NAN when not found) */
+    int found;           /* 0: not controllable anywhere in the range */
+    double airspeed_mps; /* the minimum (NAN when not found) */
     /* the limit that binds just below the minimum (or, when not found, at
      * the airspeed closest to controllable); "range_start" when the
      * aircraft is controllable at the start of the range */
@@ -873,9 +892,9 @@ typedef struct f16d_analysis {
     double altitude_m, airspeed_min_mps, airspeed_max_mps, airspeed_step_mps;
     double usage_margin_pct, resolution_mps;
     double model_airspeed_min_mps, model_airspeed_max_mps;
-    double limit_rad[F16D_U_COUNT];  /* surface position limits */
+    double limit_rad[F16D_U_COUNT]; /* surface position limits */
     size_t n_points;
-    f16d_analysis_point *damaged;    /* n_points each, ascending airspeed */
+    f16d_analysis_point *damaged; /* n_points each, ascending airspeed */
     f16d_analysis_point *healthy;
     f16d_min_airspeed damaged_min, healthy_min;
     double elapsed_s;
@@ -909,8 +928,8 @@ F16D_API void f16d_analysis_free(f16d_analysis *analysis);
  * its own threads inside f16d_batch_step. */
 typedef struct f16d_batch f16d_batch;
 
-#define F16D_BATCH_CONTROLS 5          /* throttle, stab_left, stab_right, aileron, rudder */
-#define F16D_BATCH_ALL ((size_t)-1)    /* "every aircraft" where an index is taken */
+#define F16D_BATCH_CONTROLS 5       /* throttle, stab_left, stab_right, aileron, rudder */
+#define F16D_BATCH_ALL ((size_t)-1) /* "every aircraft" where an index is taken */
 
 /** The stepping kernel: the same results, different instruction sets. */
 typedef enum f16d_batch_kernel {
@@ -928,23 +947,23 @@ typedef enum f16d_batch_math {
 
 /** Why an episode ended (bits; f16d_batch_ended). */
 enum {
-    F16D_END_DIVERGED = 1u << 0,   /* non-finite state, airspeed <= 0, or no physical aircraft */
-    F16D_END_ENVELOPE = 1u << 1,   /* alpha, beta or airspeed left the envelope */
-    F16D_END_GROUND = 1u << 2,     /* altitude below the envelope's floor */
-    F16D_END_TIME_LIMIT = 1u << 3  /* max_episode_steps reached (a truncation) */
+    F16D_END_DIVERGED = 1u << 0,  /* non-finite state, airspeed <= 0, or no physical aircraft */
+    F16D_END_ENVELOPE = 1u << 1,  /* alpha, beta or airspeed left the envelope */
+    F16D_END_GROUND = 1u << 2,    /* altitude below the envelope's floor */
+    F16D_END_TIME_LIMIT = 1u << 3 /* max_episode_steps reached (a truncation) */
 };
 
 typedef struct f16d_batch_config {
-    f16d_sim_config sim;          /* as for f16d_sim_new; controls_layout and ground are
-                                     not used: the ground ends an episode as the
-                                     envelope's altitude floor (F16D_END_GROUND) */
-    unsigned threads;             /* threads stepping, the caller's included; 0 = 1 */
-    f16d_envelope envelope;       /* limits; policy STOP ends episodes on leaving them,
-                                     IGNORE only on divergence; WARN is refused */
-    int auto_reset;               /* nonzero (default): an ended episode restarts */
-    uint64_t max_episode_steps;   /* 0 (default): no time limit */
-    f16d_batch_kernel kernel;     /* default AUTO */
-    f16d_batch_math math;         /* default EXACT */
+    f16d_sim_config sim;        /* as for f16d_sim_new; controls_layout and ground are
+                                   not used: the ground ends an episode as the
+                                   envelope's altitude floor (F16D_END_GROUND) */
+    unsigned threads;           /* threads stepping, the caller's included; 0 = 1 */
+    f16d_envelope envelope;     /* limits; policy STOP ends episodes on leaving them,
+                                   IGNORE only on divergence; WARN is refused */
+    int auto_reset;             /* nonzero (default): an ended episode restarts */
+    uint64_t max_episode_steps; /* 0 (default): no time limit */
+    f16d_batch_kernel kernel;   /* default AUTO */
+    f16d_batch_math math;       /* default EXACT */
 } f16d_batch_config;
 
 /** Defaults: f16d_sim_config_default, one thread, f16d_envelope_default
@@ -1034,8 +1053,7 @@ F16D_API f16d_status f16d_batch_ended(const f16d_batch *batch, uint8_t *ended, s
  *  envelope, the last finite one); for the others their current one. */
 F16D_API f16d_status f16d_batch_final_observation(f16d_batch *batch, double *obs, size_t len);
 /** Steps taken in each aircraft's current episode (time = steps * dt). */
-F16D_API f16d_status f16d_batch_episode_steps(const f16d_batch *batch, uint64_t *steps,
-                                              size_t n);
+F16D_API f16d_status f16d_batch_episode_steps(const f16d_batch *batch, uint64_t *steps, size_t n);
 /** Episodes started by each aircraft since the profiles were drawn. */
 F16D_API f16d_status f16d_batch_episodes(const f16d_batch *batch, uint64_t *episodes, size_t n);
 F16D_API f16d_status f16d_batch_get_state(const f16d_batch *batch, size_t i, f16d_state *out);
@@ -1134,13 +1152,13 @@ typedef struct f16d_recorder_config {
     const char *summary_path;      /* the JSON summary, or NULL */
     const char *const *properties; /* columns after sim/time-sec; NULL = the default list */
     size_t n_properties;
-    unsigned every;                /* f16d_recorder_run samples every `every` steps (>= 1) */
-    uint64_t seed;                 /* written into the summary; default 1 */
-    const char *version_key;       /* one more version in the summary ("lua_version") */
-    const char *version_value;     /*   and its value; NULL = none */
-    const char *output_root;       /* non-NULL: csv_path and summary_path are relative to this
-                                      folder, and no symbolic link below it is followed (the
-                                      sandbox's outputs); NULL: the paths as given */
+    unsigned every;            /* f16d_recorder_run samples every `every` steps (>= 1) */
+    uint64_t seed;             /* written into the summary; default 1 */
+    const char *version_key;   /* one more version in the summary ("lua_version") */
+    const char *version_value; /*   and its value; NULL = none */
+    const char *output_root;   /* non-NULL: csv_path and summary_path are relative to this
+                                  folder, and no symbolic link below it is followed (the
+                                  sandbox's outputs); NULL: the paths as given */
 } f16d_recorder_config;
 
 F16D_API void f16d_recorder_config_default(f16d_recorder_config *cfg);
@@ -1150,8 +1168,8 @@ F16D_API size_t f16d_recorder_default_count(void);
 F16D_API const char *f16d_recorder_default_property(size_t i);
 
 /** Resolves every column (an unknown path is F16D_E_UNKNOWN_NAME with the
- *  message in f16d_sim_errmsg; a property given twice is one column) and refuses a CSV and a summary that name
- *  one file (F16D_E_INVALID_ARG); touches no file. */
+ *  message in f16d_sim_errmsg; a property given twice is one column) and refuses a CSV and a
+ * summary that name one file (F16D_E_INVALID_ARG); touches no file. */
 F16D_API f16d_status f16d_recorder_new(f16d_recorder **out, f16d_sim *sim,
                                        const f16d_recorder_config *cfg);
 /** Frees; a started recorder that was not committed is abandoned first
@@ -1162,8 +1180,7 @@ F16D_API const char *f16d_recorder_errmsg(const f16d_recorder *rec);
 F16D_API size_t f16d_recorder_memory_bytes(const f16d_recorder *rec);
 /** Columns: sim/time-sec, then the configured (or default) properties. */
 F16D_API size_t f16d_recorder_column_count(const f16d_recorder *rec);
-F16D_API f16d_status f16d_recorder_column(const f16d_recorder *rec, size_t i,
-                                          f16d_property_id *id);
+F16D_API f16d_status f16d_recorder_column(const f16d_recorder *rec, size_t i, f16d_property_id *id);
 
 /** Opens the CSV (a temporary beside its name) and writes the header; the
  *  outputs are incomplete from here until commit. Records the sim's time,
@@ -1176,8 +1193,8 @@ F16D_API f16d_status f16d_recorder_sample(f16d_recorder *rec);
 F16D_API const double *f16d_recorder_row(const f16d_recorder *rec);
 F16D_API uint64_t f16d_recorder_row_count(const f16d_recorder *rec);
 /** The extremes of a column over the rows so far (NaN before a number). */
-F16D_API f16d_status f16d_recorder_extremes(const f16d_recorder *rec, size_t column,
-                                            double *min, double *max);
+F16D_API f16d_status f16d_recorder_extremes(const f16d_recorder *rec, size_t column, double *min,
+                                            double *max);
 
 /** Freezes the summary: the events, extremes, the final time, state and
  *  section losses, the warnings of the run. */
@@ -1185,8 +1202,8 @@ F16D_API f16d_status f16d_recorder_finish(f16d_recorder *rec);
 /** The final block of the summary (after finish): the time, state and
  *  section-loss properties with their values. */
 F16D_API size_t f16d_recorder_final_count(const f16d_recorder *rec);
-F16D_API f16d_status f16d_recorder_final(const f16d_recorder *rec, size_t i,
-                                         f16d_property_id *id, double *value);
+F16D_API f16d_status f16d_recorder_final(const f16d_recorder *rec, size_t i, f16d_property_id *id,
+                                         double *value);
 /** Adds member `key` to the summary (after finish, before commit): `json`
  *  is the text of one JSON value, which the summary file then carries (the
  *  scenario runner adds "scenario", "sets" and "expectations"); a key the

@@ -84,11 +84,11 @@ F16D_API void f16d_lua_free(f16d_lua *eng);
 F16D_API const char *f16d_lua_errmsg(const f16d_lua *eng);
 /** What made the last call fail, whatever its message says. */
 typedef enum f16d_lua_failure {
-    F16D_LUA_FAILED_NONE = 0,       /* it did not fail, or the script raised an error */
-    F16D_LUA_FAILED_INTERRUPTED,    /* f16d_lua_interrupt */
-    F16D_LUA_FAILED_MEMORY,         /* the memory limit */
-    F16D_LUA_FAILED_CPU,            /* the CPU-time limit */
-    F16D_LUA_FAILED_INSTRUCTIONS    /* the instruction budget */
+    F16D_LUA_FAILED_NONE = 0,    /* it did not fail, or the script raised an error */
+    F16D_LUA_FAILED_INTERRUPTED, /* f16d_lua_interrupt */
+    F16D_LUA_FAILED_MEMORY,      /* the memory limit */
+    F16D_LUA_FAILED_CPU,         /* the CPU-time limit */
+    F16D_LUA_FAILED_INSTRUCTIONS /* the instruction budget */
 } f16d_lua_failure;
 F16D_API f16d_lua_failure f16d_lua_last_failure(const f16d_lua *eng);
 /** The raw state, for a REPL or tests that push their own values. Lua

@@ -81,11 +81,11 @@ f16d_status f16d_sim_airspeed_range(f16d_sim *sim, double altitude_m, double *mi
 {
     if (!sim || !min_mps || !max_mps)
         return f16di_analysis_fail(errmsg, errmsg_len, F16D_E_INVALID_ARG,
-                                  "airspeed range: sim and outputs must not be NULL");
+                                   "airspeed range: sim and outputs must not be NULL");
     if (!(altitude_m >= 0.0 && altitude_m <= ALTITUDE_MAX_M))
         return f16di_analysis_fail(errmsg, errmsg_len, F16D_E_INVALID_ARG,
-                                  "altitude_m %g outside the engine tables' 0..%g m", altitude_m,
-                                  ALTITUDE_MAX_M);
+                                   "altitude_m %g outside the engine tables' 0..%g m", altitude_m,
+                                   ALTITUDE_MAX_M);
     f16d_sim *h = NULL;
     f16d_status st = f16di_analysis_healthy_twin(sim, &h);
     if (st != F16D_OK)

@@ -30,13 +30,13 @@ f16d_status f16di_analysis_fail(char *err, size_t err_len, f16d_status status, c
  * may not exceed. Errors are those of the library calls (bad arguments),
  * never a trim that fails (that is the point's result). */
 f16d_status f16di_analysis_trim_point(f16d_sim *sim, f16d_sim *healthy, double altitude_m,
-                                     double airspeed_mps, int free_bank, double margin_pct,
-                                     f16d_trim_point *out);
+                                      double airspeed_mps, int free_bank, double margin_pct,
+                                      f16d_trim_point *out);
 
 /* Fills the remaining control authority of a trimmed point (see
  * f16d_authority). */
 f16d_status f16di_analysis_authority(f16d_sim *sim, f16d_sim *healthy, const f16d_trim_result *trim,
-                                    f16d_authority *out);
+                                     f16d_authority *out);
 
 /* The position limit of surface i (rad, split-stab order): the actuator
  * stops the trim checks against. */

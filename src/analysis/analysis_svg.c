@@ -313,8 +313,8 @@ static void describe_min(char *buf, size_t len, const char *who, const f16d_min_
         snprintf(buf, len, "%s none in the range (%s)", who, m->binding);
 }
 
-f16d_status f16di_analysis_svg_fprint(FILE *fp, const f16d_analysis *a, const char *title, char *err,
-                                     size_t err_len)
+f16d_status f16di_analysis_svg_fprint(FILE *fp, const f16d_analysis *a, const char *title,
+                                      char *err, size_t err_len)
 {
     if (!fp || !a || a->n_points == 0) {
         if (err && err_len)
@@ -363,7 +363,7 @@ f16d_status f16di_analysis_svg_fprint(FILE *fp, const f16d_analysis *a, const ch
 }
 
 f16d_status f16di_analysis_svg_write(const char *path, const f16d_analysis *a, const char *title,
-                                    char *err, size_t err_len)
+                                     char *err, size_t err_len)
 {
     f16d_atomic_file af;
     f16d_status st = f16di_atomic_open(&af, path, err, err_len);

@@ -18,9 +18,9 @@
 
 #include "f16damage.h"
 
-f16d_status f16di_analysis_svg_fprint(FILE *fp, const f16d_analysis *a, const char *title, char *err,
-                                     size_t err_len);
+f16d_status f16di_analysis_svg_fprint(FILE *fp, const f16d_analysis *a, const char *title,
+                                      char *err, size_t err_len);
 f16d_status f16di_analysis_svg_write(const char *path, const f16d_analysis *a, const char *title,
-                                    char *err, size_t err_len);
+                                     char *err, size_t err_len);
 
 #endif

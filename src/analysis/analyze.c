@@ -88,7 +88,7 @@ static f16d_status eval_point(sweep_ctx *c, f16d_sim *sim, double v, f16d_analys
     p->airspeed_mps = v;
     for (int fb = 0; fb < 2; fb++) {
         f16d_status st = f16di_analysis_trim_point(sim, c->healthy, c->a->altitude_m, v, fb,
-                                                  c->a->usage_margin_pct, &p->trim[fb]);
+                                                   c->a->usage_margin_pct, &p->trim[fb]);
         if (st != F16D_OK)
             return st;
     }
@@ -169,13 +169,13 @@ static f16d_status check_request(f16d_sim *sim, const f16d_analysis_request *req
 {
     if (!(req->airspeed_step_mps > 0.0) || !isfinite(req->airspeed_step_mps))
         return f16di_analysis_fail(err, err_len, F16D_E_INVALID_ARG,
-                                  "airspeed_step_mps %g must be > 0", req->airspeed_step_mps);
+                                   "airspeed_step_mps %g must be > 0", req->airspeed_step_mps);
     if (!(req->usage_margin_pct > 0.0 && req->usage_margin_pct <= 100.0))
         return f16di_analysis_fail(err, err_len, F16D_E_INVALID_ARG,
-                                  "usage_margin_pct %g outside (0, 100]", req->usage_margin_pct);
+                                   "usage_margin_pct %g outside (0, 100]", req->usage_margin_pct);
     if (!(req->resolution_mps > 0.0) || !isfinite(req->resolution_mps))
-        return f16di_analysis_fail(err, err_len, F16D_E_INVALID_ARG, "resolution_mps %g must be > 0",
-                                  req->resolution_mps);
+        return f16di_analysis_fail(err, err_len, F16D_E_INVALID_ARG,
+                                   "resolution_mps %g must be > 0", req->resolution_mps);
     f16d_status st = f16d_sim_airspeed_range(sim, req->altitude_m, &a->model_airspeed_min_mps,
                                              &a->model_airspeed_max_mps, err, err_len);
     if (st != F16D_OK)
@@ -189,8 +189,8 @@ static f16d_status check_request(f16d_sim *sim, const f16d_analysis_request *req
     }
     if (!isfinite(vmin) || !isfinite(vmax) || !(vmin < vmax))
         return f16di_analysis_fail(err, err_len, F16D_E_INVALID_ARG,
-                                  "airspeed range %g..%g m/s: the start must be below the end",
-                                  vmin, vmax);
+                                   "airspeed range %g..%g m/s: the start must be below the end",
+                                   vmin, vmax);
     if (vmin < a->model_airspeed_min_mps || vmax > a->model_airspeed_max_mps)
         return f16di_analysis_fail(
             err, err_len, F16D_E_INVALID_ARG,
@@ -200,8 +200,8 @@ static f16d_status check_request(f16d_sim *sim, const f16d_analysis_request *req
             a->model_airspeed_max_mps, req->altitude_m);
     if ((vmax - vmin) / req->airspeed_step_mps > MAX_POINTS)
         return f16di_analysis_fail(err, err_len, F16D_E_INVALID_ARG,
-                                  "airspeed_step_mps %g gives more than %d points over %g..%g m/s",
-                                  req->airspeed_step_mps, MAX_POINTS, vmin, vmax);
+                                   "airspeed_step_mps %g gives more than %d points over %g..%g m/s",
+                                   req->airspeed_step_mps, MAX_POINTS, vmin, vmax);
     a->altitude_m = req->altitude_m;
     a->airspeed_min_mps = vmin;
     a->airspeed_max_mps = vmax;
@@ -232,7 +232,7 @@ f16d_status f16d_sim_analyze(f16d_sim *sim, const f16d_analysis_request *request
 {
     if (!sim || !out)
         return f16di_analysis_fail(err, err_len, F16D_E_INVALID_ARG,
-                                  "analyze: sim and out must not be NULL");
+                                   "analyze: sim and out must not be NULL");
     f16d_analysis_request req;
     f16d_analysis_request_default(&req);
     if (request)
@@ -284,7 +284,7 @@ f16d_status f16d_sim_analyze(f16d_sim *sim, const f16d_analysis_request *request
         st = find_minimum(&c, healthy, a->healthy, &a->healthy_min);
     if (st != F16D_OK)
         f16di_analysis_fail(err, err_len, st, "analyze: %s",
-                           healthy ? f16d_sim_errmsg(sim) : f16d_strerror(st));
+                            healthy ? f16d_sim_errmsg(sim) : f16d_strerror(st));
     f16d_sim_free(healthy);
     f16d_sim_set_state(sim, &saved_state);
     f16d_sim_set_controls(sim, &saved_cmd);

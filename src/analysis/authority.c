@@ -34,7 +34,7 @@ static f16d_status moment(f16d_sim *sim, const f16d_state *state, double throttl
 }
 
 f16d_status f16di_analysis_authority(f16d_sim *sim, f16d_sim *healthy, const f16d_trim_result *trim,
-                                    f16d_authority *out)
+                                     f16d_authority *out)
 {
     /* axis 0 roll (aileron), 1 pitch (both stab halves), 2 yaw (rudder) */
     static const int first[3] = {F16D_U_AILERON, F16D_U_STAB_LEFT, F16D_U_RUDDER};

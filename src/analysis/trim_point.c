@@ -84,8 +84,8 @@ static void beyond_limits(f16d_trim_point *tp, const char *kind)
 }
 
 f16d_status f16di_analysis_trim_point(f16d_sim *sim, f16d_sim *healthy, double altitude_m,
-                                     double airspeed_mps, int free_bank, double margin_pct,
-                                     f16d_trim_point *out)
+                                      double airspeed_mps, int free_bank, double margin_pct,
+                                      f16d_trim_point *out)
 {
     f16d_trim_point tp;
     memset(&tp, 0, sizeof tp);

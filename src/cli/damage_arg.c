@@ -53,8 +53,8 @@ int cli_load_damage_arg(const char *cmd, f16d_damage *dmg, const char *arg)
                     break;
                 used += (size_t)w;
             }
-            cli_error(cmd, "--damage '%s': not a preset name and no such file (presets: %s)",
-                      arg, list);
+            cli_error(cmd, "--damage '%s': not a preset name and no such file (presets: %s)", arg,
+                      list);
             return CLI_USAGE;
         }
         st = f16d_damage_load_profile(dmg, arg);

@@ -71,11 +71,16 @@ static cJSON *inertia_obj(const double j[6])
 static const char *mode_name(f16d_failure_mode m)
 {
     switch (m) {
-    case F16D_FAILURE_HEALTHY: return "healthy";
-    case F16D_FAILURE_JAM: return "jam";
-    case F16D_FAILURE_EFFICIENCY_LOSS: return "efficiency_loss";
-    case F16D_FAILURE_LOST: return "lost";
-    case F16D_FAILURE_FREE_FLOATING: return "free_floating";
+    case F16D_FAILURE_HEALTHY:
+        return "healthy";
+    case F16D_FAILURE_JAM:
+        return "jam";
+    case F16D_FAILURE_EFFICIENCY_LOSS:
+        return "efficiency_loss";
+    case F16D_FAILURE_LOST:
+        return "lost";
+    case F16D_FAILURE_FREE_FLOATING:
+        return "free_floating";
     }
     return "unknown";
 }
@@ -83,10 +88,14 @@ static const char *mode_name(f16d_failure_mode m)
 static const char *event_type_name(f16d_event_type t)
 {
     switch (t) {
-    case F16D_EVENT_SECTION_LOSS: return "section_loss";
-    case F16D_EVENT_CONTROL_FAILURE: return "control_failure";
-    case F16D_EVENT_ENGINE_FAILURE: return "engine_failure";
-    case F16D_EVENT_STRUCTURAL_CHANGE: return "structural_change";
+    case F16D_EVENT_SECTION_LOSS:
+        return "section_loss";
+    case F16D_EVENT_CONTROL_FAILURE:
+        return "control_failure";
+    case F16D_EVENT_ENGINE_FAILURE:
+        return "engine_failure";
+    case F16D_EVENT_STRUCTURAL_CHANGE:
+        return "structural_change";
     }
     return "unknown";
 }
@@ -135,8 +144,8 @@ static cJSON *damage_state_json(const f16d_damage *dmg, double alpha, double bet
     if (f16d_damage_mass_properties(dmg, &mp) != F16D_OK ||
         f16d_damage_geometry(dmg, seed ? F16D_REFGEOM_EFFECTIVE : F16D_REFGEOM_BASE, &g) !=
             F16D_OK ||
-        (seed ? f16d_damage_deltas(dmg, alpha, beta, &d)
-              : f16d_damage_aero_shares(dmg, &sh)) != F16D_OK ||
+        (seed ? f16d_damage_deltas(dmg, alpha, beta, &d) : f16d_damage_aero_shares(dmg, &sh)) !=
+            F16D_OK ||
         f16d_damage_engine(dmg, &eng) != F16D_OK)
         return NULL;
     cJSON *o = cJSON_CreateObject();
@@ -219,16 +228,15 @@ static void print_damage_state_text(const cJSON *s)
     printf("    section loss:");
     const cJSON *it;
     int any = 0;
-    cJSON_ArrayForEach(it, cJSON_GetObjectItem(s, "section_loss"))
-        if (it->valuedouble != 0.0) {
-            printf(" %s=%g", it->string, it->valuedouble);
-            any = 1;
-        }
+    cJSON_ArrayForEach(it, cJSON_GetObjectItem(s, "section_loss")) if (it->valuedouble != 0.0)
+    {
+        printf(" %s=%g", it->string, it->valuedouble);
+        any = 1;
+    }
     printf("%s\n", any ? "" : " none");
-    cJSON_ArrayForEach(it, cJSON_GetObjectItem(s, "control_failures"))
-        printf("    control failure: %s %s\n",
-               cJSON_GetStringValue(cJSON_GetObjectItem(it, "surface")),
-               cJSON_GetStringValue(cJSON_GetObjectItem(it, "mode")));
+    cJSON_ArrayForEach(it, cJSON_GetObjectItem(s, "control_failures")) printf(
+        "    control failure: %s %s\n", cJSON_GetStringValue(cJSON_GetObjectItem(it, "surface")),
+        cJSON_GetStringValue(cJSON_GetObjectItem(it, "mode")));
     const cJSON *e = cJSON_GetObjectItem(s, "engine");
     printf("    engine: thrust factor %g%s\n", NUM(e, "thrust_factor"),
            cJSON_IsTrue(cJSON_GetObjectItem(e, "hard_failure")) ? ", hard failure" : "");
@@ -338,7 +346,8 @@ static void print_text(const cJSON *root)
                cJSON_GetStringValue(cJSON_GetObjectItem(it, "description")));
     printf("\nSections\n  %-16s %-8s %-6s %-14s %9s %8s %9s  %-26s\n", "name", "type", "side",
            "control", "area m^2", "chord m", "mass kg", "cg m");
-    cJSON_ArrayForEach(it, cJSON_GetObjectItem(root, "sections")) {
+    cJSON_ArrayForEach(it, cJSON_GetObjectItem(root, "sections"))
+    {
         const cJSON *cg = cJSON_GetObjectItem(it, "cg_m");
         printf("  %-16s %-8s %-6s %-14s %9.3f %8.3f %9.2f  [%7.3f %7.3f %7.3f]%s\n",
                cJSON_GetStringValue(cJSON_GetObjectItem(it, "name")),
@@ -354,8 +363,7 @@ static void print_text(const cJSON *root)
     printf("\nTotals (healthy)\n");
     print_damage_state_text(cJSON_GetObjectItem(root, "totals"));
     printf("\nPresets\n ");
-    cJSON_ArrayForEach(it, cJSON_GetObjectItem(root, "presets"))
-        printf(" %s", it->valuestring);
+    cJSON_ArrayForEach(it, cJSON_GetObjectItem(root, "presets")) printf(" %s", it->valuestring);
     printf("\n");
     const cJSON *props = cJSON_GetObjectItem(root, "properties");
     if (cJSON_GetArraySize(props) > 0) {
@@ -375,7 +383,8 @@ static void print_text(const cJSON *root)
                    NUM(dmg, "beta_rad"));
         else
             printf("(physics %s: share factors of the base coefficients)\n", ph);
-        cJSON_ArrayForEach(it, cJSON_GetObjectItem(dmg, "after_events")) {
+        cJSON_ArrayForEach(it, cJSON_GetObjectItem(dmg, "after_events"))
+        {
             printf("  after event %d at t = %g s: %s %s%s%s\n", (int)NUM(it, "index"),
                    NUM(it, "time_s"), cJSON_GetStringValue(cJSON_GetObjectItem(it, "type")),
                    cJSON_GetStringValue(cJSON_GetObjectItem(it, "change")),
@@ -397,22 +406,24 @@ int cli_describe(int argc, char **argv)
     const cli_opt opts[] = {
         {"--json", CLI_OPT_FLAG, NULL, "machine-readable JSON on stdout", &json, NULL},
         {"--damage", CLI_OPT_STRING, "PRESET|FILE",
-         "also show the damage state after every event of a preset or profile JSON", &damage,
-         NULL},
-        {"--alpha-rad", CLI_OPT_NUMBER, "A", "angle of attack for the deltas (default 0)",
-         &alpha, &alpha_seen},
+         "also show the damage state after every event of a preset or profile JSON", &damage, NULL},
+        {"--alpha-rad", CLI_OPT_NUMBER, "A", "angle of attack for the deltas (default 0)", &alpha,
+         &alpha_seen},
         {"--beta-rad", CLI_OPT_NUMBER, "B", "sideslip for the deltas (default 0)", &beta,
          &beta_seen},
         {"--physics", CLI_OPT_STRING, "seed|consistent",
-         "damage physics: the deltas (seed, default) or the share factors (consistent)",
-         &physics, NULL},
+         "damage physics: the deltas (seed, default) or the share factors (consistent)", &physics,
+         NULL},
         {NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
         "describe",
         "[--json] [--damage PRESET|FILE [--alpha-rad A] [--beta-rad B] [--physics P]]",
         "Prints the model constants, state and control layouts, the sections table with\n"
         "totals and reference geometry, the damage presets and the property list.",
-        NULL, opts, 0, 0};
+        NULL,
+        opts,
+        0,
+        0};
     char **pos = NULL;
     size_t npos = 0;
     int rc = cli_parse(&cmd, argc, argv, &pos, &npos);
@@ -449,8 +460,9 @@ int cli_describe(int argc, char **argv)
     cJSON_AddStringToObject(root, "version", f16d_version());
     cJSON_AddItemToObject(root, "model", model_json(dmg));
     cJSON_AddItemToObject(root, "state", layout_json(state_layout, F16D_STATE_COUNT));
-    cJSON_AddItemToObject(root, "controls",
-                          layout_json(control_layout, sizeof control_layout / sizeof *control_layout));
+    cJSON_AddItemToObject(
+        root, "controls",
+        layout_json(control_layout, sizeof control_layout / sizeof *control_layout));
     cJSON_AddItemToObject(root, "sections", sections_json(ac));
     cJSON *totals = damage_state_json(dmg, 0.0, 0.0);
     cJSON_AddItemToObject(root, "totals", totals ? totals : cJSON_CreateNull());

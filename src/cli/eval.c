@@ -16,11 +16,10 @@
 #include "io/json_io.h"
 
 static const char *const state_keys[] = {
-    "airspeed_mps", "alpha_rad", "beta_rad", "phi_rad", "theta_rad", "psi_rad", "p_rps",
-    "q_rps", "r_rps", "north_m", "east_m", "altitude_m", "power_pct"};
+    "airspeed_mps", "alpha_rad", "beta_rad", "phi_rad", "theta_rad",  "psi_rad",  "p_rps",
+    "q_rps",        "r_rps",     "north_m",  "east_m",  "altitude_m", "power_pct"};
 #define N_STATE_KEYS (sizeof state_keys / sizeof state_keys[0])
-static const char *const control_keys[] = {"throttle", "elevator_rad", "aileron_rad",
-                                           "rudder_rad"};
+static const char *const control_keys[] = {"throttle", "elevator_rad", "aileron_rad", "rudder_rad"};
 #define N_CONTROL_KEYS (sizeof control_keys / sizeof control_keys[0])
 static const char *const top_keys[] = {"state", "controls", "xcg"};
 
@@ -43,7 +42,8 @@ static int read_numbers(const char *file, const char *where, const cJSON *obj,
         return -1;
     }
     const cJSON *it;
-    cJSON_ArrayForEach(it, obj) {
+    cJSON_ArrayForEach(it, obj)
+    {
         if (!in_list(it->string, keys, n)) {
             cli_error("eval", "%s: %s: unknown key '%s'", file, where, it->string);
             return -1;
@@ -57,8 +57,8 @@ static int read_numbers(const char *file, const char *where, const cJSON *obj,
         }
         if (!cJSON_IsNumber(v) || !isfinite(v->valuedouble)) {
             char *text = cJSON_PrintUnformatted(v);
-            cli_error("eval", "%s: %s.%s: expected a finite number, got %s", file, where,
-                      keys[i], text ? text : "?");
+            cli_error("eval", "%s: %s.%s: expected a finite number, got %s", file, where, keys[i],
+                      text ? text : "?");
             cJSON_free(text);
             return -1;
         }
@@ -74,14 +74,17 @@ int cli_eval(int argc, char **argv)
         {"--json", CLI_OPT_FLAG, NULL, "machine-readable JSON on stdout", &json, NULL},
         {NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
-        "eval", "FILE.json|- [--json]",
+        "eval",
+        "FILE.json|- [--json]",
         "Evaluates the plant's state derivatives at the state, surface positions and xcg\n"
         "given in FILE.json ('-' reads stdin); actuators are bypassed.",
         "Input: {\"state\": {airspeed_mps, alpha_rad, beta_rad, phi_rad, theta_rad, psi_rad,\n"
         "p_rps, q_rps, r_rps, north_m, east_m, altitude_m, power_pct}, \"controls\":\n"
         "{throttle, elevator_rad, aileron_rad, rudder_rad}, \"xcg\": X}; every key required.\n"
         "Output: {\"derivatives\": {\"airspeed_mps_dot\", ... one per state key}} in SI.\n",
-        opts, 1, 1};
+        opts,
+        1,
+        1};
     char **pos = NULL;
     size_t npos = 0;
     int rc = cli_parse(&cmd, argc, argv, &pos, &npos);
@@ -115,7 +118,8 @@ int cli_eval(int argc, char **argv)
         goto done;
     }
     const cJSON *it;
-    cJSON_ArrayForEach(it, root) {
+    cJSON_ArrayForEach(it, root)
+    {
         if (!in_list(it->string, top_keys, 3)) {
             cli_error("eval", "%s: unknown key '%s' (expected state, controls, xcg)", file,
                       it->string);
@@ -139,8 +143,8 @@ int cli_eval(int argc, char **argv)
     }
     xcg = x->valuedouble;
 
-    f16d_state s = {sv[0], sv[1], sv[2], sv[3], sv[4], sv[5], sv[6], sv[7], sv[8], sv[9],
-                    sv[10], sv[11], sv[12], cv[1], cv[1], cv[2], cv[3]};
+    f16d_state s = {sv[0], sv[1],  sv[2],  sv[3],  sv[4], sv[5], sv[6], sv[7], sv[8],
+                    sv[9], sv[10], sv[11], sv[12], cv[1], cv[1], cv[2], cv[3]};
     f16d_controls c = {cv[0], cv[1], cv[1], cv[2], cv[3]};
     f16d_sim_config cfg;
     f16d_sim_config_default(&cfg);
@@ -164,8 +168,9 @@ int cli_eval(int argc, char **argv)
     }
     f16d_sim_free(sim);
     const double d[N_STATE_KEYS] = {xd.airspeed_mps, xd.alpha_rad, xd.beta_rad, xd.phi_rad,
-                                    xd.theta_rad, xd.psi_rad, xd.p_rps, xd.q_rps, xd.r_rps,
-                                    xd.north_m, xd.east_m, xd.altitude_m, xd.power_pct};
+                                    xd.theta_rad,    xd.psi_rad,   xd.p_rps,    xd.q_rps,
+                                    xd.r_rps,        xd.north_m,   xd.east_m,   xd.altitude_m,
+                                    xd.power_pct};
     char key[40];
     if (json) {
         cJSON *out = cJSON_CreateObject();

@@ -66,8 +66,10 @@ static int dispatch(int argc, char **argv)
     if (n > 4 && strcmp(name + n - 4, ".lua") == 0 && name[0] != '-')
         return cli_run(argc, argv);
     if (name[0] == '-') { /* `f16damage --quiet`: an option where a command belongs */
-        cli_error(NULL, "'%s' is not a command: options follow the command, e.g. "
-                  "'f16damage run FILE.lua %s' (commands: 'f16damage --help')", name, name);
+        cli_error(NULL,
+                  "'%s' is not a command: options follow the command, e.g. "
+                  "'f16damage run FILE.lua %s' (commands: 'f16damage --help')",
+                  name, name);
         return CLI_USAGE;
     }
     cli_error(NULL, "unknown command '%s' (try 'f16damage --help')", name);

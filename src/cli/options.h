@@ -28,20 +28,20 @@ typedef struct cli_list {
 } cli_list;
 
 typedef struct cli_opt {
-    const char *name;    /* "--altitude-m" */
+    const char *name; /* "--altitude-m" */
     cli_opt_kind kind;
     const char *metavar; /* "M" (NULL for flags) */
     const char *help;    /* one line */
     void *dest;
-    int *seen;           /* optional: set to 1 when given */
+    int *seen; /* optional: set to 1 when given */
 } cli_opt;
 
 typedef struct cli_command {
-    const char *name;     /* "trim" */
-    const char *usage;    /* "--altitude-m A --airspeed-mps V [options]" */
-    const char *summary;  /* one line */
-    const char *details;  /* paragraphs after the options, or NULL */
-    const cli_opt *opts;  /* terminated by {NULL} */
+    const char *name;        /* "trim" */
+    const char *usage;       /* "--altitude-m A --airspeed-mps V [options]" */
+    const char *summary;     /* one line */
+    const char *details;     /* paragraphs after the options, or NULL */
+    const cli_opt *opts;     /* terminated by {NULL} */
     size_t min_pos, max_pos; /* positional argument count range */
 } cli_command;
 

@@ -51,10 +51,12 @@ static const char show_source[] =
     "    if n_arr > 60 then parts[#parts + 1] = '... (' .. n_arr .. ' items)' end\n"
     "    local keys = {}\n"
     "    for k in pairs(v) do\n"
-    "      if not (math.type(k) == 'integer' and k >= 1 and k <= n_arr) then keys[#keys + 1] = k end\n"
+    "      if not (math.type(k) == 'integer' and k >= 1 and k <= n_arr) then keys[#keys + 1] = k "
+    "end\n"
     "    end\n"
     "    table.sort(keys, function(a, b)\n"
-    "      if type(a) == type(b) and (type(a) == 'string' or type(a) == 'number') then return a < b end\n"
+    "      if type(a) == type(b) and (type(a) == 'string' or type(a) == 'number') then return a < "
+    "b end\n"
     "      return type(a) < type(b) end)\n"
     "    for i, k in ipairs(keys) do\n"
     "      if i > 60 then parts[#parts + 1] = '...'; break end\n"
@@ -64,7 +66,8 @@ static const char show_source[] =
     "    local s = '{' .. table.concat(parts, ', ') .. '}'\n"
     "    if #s > 100 then\n"
     "      local pad = string.rep('  ', depth + 1)\n"
-    "      s = '{\\n' .. pad .. table.concat(parts, ',\\n' .. pad) .. '\\n' .. string.rep('  ', depth) .. '}'\n"
+    "      s = '{\\n' .. pad .. table.concat(parts, ',\\n' .. pad) .. '\\n' .. string.rep('  ', "
+    "depth) .. '}'\n"
     "    end\n"
     "    return s\n"
     "  end\n"
@@ -174,10 +177,10 @@ static void add_fields(lua_State *L, int idx, const char *prefix, char sep)
 /* Under lua_pcall: globals, their fields and methods, property paths. */
 static int collect(lua_State *L)
 {
-    static const char *const keywords[] = {"and", "break", "do", "else", "elseif", "end",
-                                           "false", "for", "function", "goto", "if", "in",
-                                           "local", "nil", "not", "or", "repeat", "return",
-                                           "then", "true", "until", "while", ".help", ".quit"};
+    static const char *const keywords[] = {
+        "and",      "break",  "do",   "else", "elseif", "end",   "false", "for",
+        "function", "goto",   "if",   "in",   "local",  "nil",   "not",   "or",
+        "repeat",   "return", "then", "true", "until",  "while", ".help", ".quit"};
     for (size_t i = 0; i < sizeof keywords / sizeof *keywords; i++)
         add_cand(keywords[i]);
     lua_pushglobaltable(L);
@@ -321,12 +324,16 @@ int cli_repl(int argc, char **argv)
 {
     const cli_opt opts[] = {{NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
-        "repl", "",
+        "repl",
+        "",
         "Interactive Lua session with the f16damage module loaded and a trimmed sim.\n"
         "Reads piped stdin without prompts; history in ~/.f16damage_history.\n"
         "Piped input: exit status 3 if any input raised an error (the session goes on),\n"
         "2 if the input ends inside an incomplete statement.",
-        help_text, opts, 0, 0};
+        help_text,
+        opts,
+        0,
+        0};
     char **pos = NULL;
     size_t npos = 0;
     int rc = cli_parse(&cmd, argc, argv, &pos, &npos);
@@ -343,7 +350,8 @@ int cli_repl(int argc, char **argv)
     }
     char *out = NULL;
     if (f16d_lua_repl_eval(eng, show_source, &out, NULL) != F16D_OK ||
-        (f16d_free(out), out = NULL, f16d_lua_repl_eval(eng, setup_source, &out, NULL)) != F16D_OK) {
+        (f16d_free(out), out = NULL, f16d_lua_repl_eval(eng, setup_source, &out, NULL)) !=
+            F16D_OK) {
         cli_error("repl", "session setup failed: %s", f16d_lua_errmsg(eng));
         f16d_free(out);
         f16d_lua_free(eng);

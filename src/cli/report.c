@@ -36,9 +36,10 @@ static int check_outputs(const char *out, const char *junit, char *const *in, si
             continue;
         for (size_t i = 0; i < n_in; i++)
             if (f16di_same_file(outs[o], in[i])) {
-                cli_error("report", "%s '%s' is input %zu ('%s'): merging would overwrite an "
-                          "input; write the merged report elsewhere", what[o], outs[o], i + 1,
-                          in[i]);
+                cli_error("report",
+                          "%s '%s' is input %zu ('%s'): merging would overwrite an "
+                          "input; write the merged report elsewhere",
+                          what[o], outs[o], i + 1, in[i]);
                 return -1;
             }
     }
@@ -107,11 +108,13 @@ static int merge_inputs(suite_report *merged, char *const *in, size_t n_in, int 
                 rc = CLI_FAULT;
         } else if (r.seed != merged->seed || r.repeat != merged->repeat ||
                    r.shard_n != merged->shard_n || !same_sets(&r, merged)) {
-            cli_error("report", "%s: seed %llu, repeat %u, %u shards, %zu --set items differ "
+            cli_error("report",
+                      "%s: seed %llu, repeat %u, %u shards, %zu --set items differ "
                       "from the first input (seed %llu, repeat %u, %u shards, %zu --set "
-                      "items): not the same suite run", in[i], (unsigned long long)r.seed,
-                      r.repeat, r.shard_n, r.n_sets, (unsigned long long)merged->seed,
-                      merged->repeat, merged->shard_n, merged->n_sets);
+                      "items): not the same suite run",
+                      in[i], (unsigned long long)r.seed, r.repeat, r.shard_n, r.n_sets,
+                      (unsigned long long)merged->seed, merged->repeat, merged->shard_n,
+                      merged->n_sets);
             rc = CLI_USAGE;
         }
         if (rc == CLI_OK && seen_shard[r.shard_k]) {
@@ -139,8 +142,10 @@ static int merge_inputs(suite_report *merged, char *const *in, size_t n_in, int 
     qsort(merged->cases, merged->n_cases, sizeof *merged->cases, cmp_case);
     for (size_t i = 1; i < merged->n_cases; i++)
         if (cmp_case(&merged->cases[i - 1], &merged->cases[i]) == 0) {
-            cli_error("report", "case %s (repeat %u) appears in two inputs: overlapping "
-                      "shards", merged->cases[i].path, merged->cases[i].repeat);
+            cli_error("report",
+                      "case %s (repeat %u) appears in two inputs: overlapping "
+                      "shards",
+                      merged->cases[i].path, merged->cases[i].repeat);
             return CLI_USAGE;
         }
     return CLI_OK;
@@ -153,17 +158,19 @@ int cli_report(int argc, char **argv)
     const cli_opt opts[] = {
         {"--junit", CLI_OPT_STRING, "FILE", "also write the merged JUnit XML", &junit, NULL},
         {"--tap", CLI_OPT_FLAG, NULL, "print the merged results as TAP 13", &tap, NULL},
-        {"--allow-partial", CLI_OPT_FLAG, NULL, "do not require every shard 1..N", &partial,
-         NULL},
+        {"--allow-partial", CLI_OPT_FLAG, NULL, "do not require every shard 1..N", &partial, NULL},
         {NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
-        "report", "merge OUT.json IN.json... [--junit FILE] [--tap] [--allow-partial]",
+        "report",
+        "merge OUT.json IN.json... [--junit FILE] [--tap] [--allow-partial]",
         "Merges shard JSON reports of one suite into OUT.json.",
         "Exit status: as 'f16damage test' over the merged cases (0 all passed, 1 failures\n"
         "or errors, 2 a file could not be loaded); 2 also for unreadable, non-regular or\n"
         "self-contradictory inputs, mixed seeds, shard counts or --set items, overlapping\n"
         "cases, a missing shard, or an output that is one of the inputs; 3 write failure.\n",
-        opts, 3, (size_t)-1};
+        opts,
+        3,
+        (size_t)-1};
     char **pos = NULL;
     size_t npos = 0;
     int rc = cli_parse(&cmd, argc, argv, &pos, &npos);
@@ -180,7 +187,7 @@ int cli_report(int argc, char **argv)
     suite_report merged;
     memset(&merged, 0, sizeof merged);
     rc = check_outputs(out, junit, in, n_in) == 0 ? merge_inputs(&merged, in, n_in, partial)
-                                                   : CLI_USAGE;
+                                                  : CLI_USAGE;
     char err[1200];
     if (rc == CLI_OK) {
         merged.shard_k = 1;

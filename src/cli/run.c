@@ -85,9 +85,9 @@ typedef struct run_args {
     cli_list sets;
     scen_limit_args limits;
     const char *envelope;
-    const char *ground;  /* --ground over the scenario's sims, or NULL */
-    const char *physics; /* --physics over the scenario's sims, or NULL */
-    const char *path; /* the scenario being run, for messages */
+    const char *ground;       /* --ground over the scenario's sims, or NULL */
+    const char *physics;      /* --physics over the scenario's sims, or NULL */
+    const char *path;         /* the scenario being run, for messages */
     const char *builtin_text; /* the built-in default scenario's text, or NULL */
 } run_args;
 
@@ -101,8 +101,8 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
 {
     struct stat sb;
     if (!a->builtin_text && (stat(path, &sb) != 0 || !S_ISREG(sb.st_mode))) {
-        cli_error(cmdname, "%s: %s", path, stat(path, &sb) != 0 ? strerror(errno)
-                                                                  : "not a regular file");
+        cli_error(cmdname, "%s: %s", path,
+                  stat(path, &sb) != 0 ? strerror(errno) : "not a regular file");
         return CLI_USAGE;
     }
     char *stem = stem_of(path);
@@ -236,8 +236,8 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
         if (have_log && log.n_rows > 0) {
             long tc = run_log_column(&log, "sim/time-sec");
             if (tc >= 0)
-                t_sim = log.rows[(log.n_rows - 1) * log.n_columns + (size_t)tc] -
-                        log.rows[(size_t)tc];
+                t_sim =
+                    log.rows[(log.n_rows - 1) * log.n_columns + (size_t)tc] - log.rows[(size_t)tc];
         }
         printf("wall time %.3f s", wall);
         if (t_sim > 0 && wall > 0)
@@ -273,12 +273,12 @@ static int run_main(int argc, char **argv, int default_scenario)
     memset(&a, 0, sizeof a);
     a.until_s = a.dt_s = (double)NAN; /* not given (the parser takes finite numbers only) */
     const cli_opt opts[] = {
-        {"--out", CLI_OPT_STRING, "DIR", "output folder (default: out/<scenario name>)",
-         &a.out_dir, NULL},
+        {"--out", CLI_OPT_STRING, "DIR", "output folder (default: out/<scenario name>)", &a.out_dir,
+         NULL},
         {"--until", CLI_OPT_NUMBER, "S", "end time in seconds, > 0 (default: the scenario's)",
          &a.until_s, NULL},
-        {"--dt", CLI_OPT_NUMBER, "S", "integration step in seconds, in (0, 1] (default: the scenario's)",
-         &a.dt_s, NULL},
+        {"--dt", CLI_OPT_NUMBER, "S",
+         "integration step in seconds, in (0, 1] (default: the scenario's)", &a.dt_s, NULL},
         {"--seed", CLI_OPT_UINT, "S", "seed of random profiles (default 1)", &a.seed,
          &a.seed_given},
         {"--set", CLI_OPT_LIST, "NAME=VALUE", "scenario parameter (repeatable)", &a.sets, NULL},
@@ -297,7 +297,8 @@ static int run_main(int argc, char **argv, int default_scenario)
         SCEN_LIMIT_OPTIONS(a.limits),
         {NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
-        "run", "FILE.lua [options]",
+        "run",
+        "FILE.lua [options]",
         "Runs a scenario, prints a summary (events with times, final state, extremes,\n"
         "expectations, wall time, real-time factor) and writes NAME.csv (time history),\n"
         "NAME.json (summary) and NAME.svg (plot) into the output folder.",
@@ -313,7 +314,9 @@ static int run_main(int argc, char **argv, int default_scenario)
         "expectation failed, 2 bad usage, a file that cannot be loaded, or bad input in\n"
         "the scenario (an unknown key, name or value), 3 runtime error (a raising\n"
         "expectation check included).\n",
-        opts, default_scenario ? 0 : 1, 1};
+        opts,
+        default_scenario ? 0 : 1,
+        1};
     char **pos = NULL;
     size_t npos = 0;
     int rc = cli_parse(&cmd, argc, argv, &pos, &npos);

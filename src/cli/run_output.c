@@ -78,9 +78,10 @@ int run_log_read(const char *path, run_log *log, char *err, size_t err_len)
         for (size_t i = 0; i < log->n_columns; i++) {
             char *end;
             row[i] = strtod(p, &end);
-            if (end == p || (*end != ',' && *end != '\0') || (*end == '\0' && i + 1 < log->n_columns)) {
-                snprintf(err, err_len, "%s:%ld: column %zu (%s): not a number", path, lineno,
-                         i + 1, log->columns[i]);
+            if (end == p || (*end != ',' && *end != '\0') ||
+                (*end == '\0' && i + 1 < log->n_columns)) {
+                snprintf(err, err_len, "%s:%ld: column %zu (%s): not a number", path, lineno, i + 1,
+                         log->columns[i]);
                 rc = -1;
                 break;
             }
@@ -108,9 +109,9 @@ typedef struct plot_item {
     int unwrap; /* an angle wrapped to (-180, 180] deg: plotted continuous */
 } plot_item;
 
-static const char *const panel_titles[] = {
-    "airspeed (m/s)", "alpha, beta (deg)", "p, q, r (deg/s)", "phi (unwrapped), theta (deg)",
-    "altitude (m)", "surface positions (deg)"};
+static const char *const panel_titles[] = {"airspeed (m/s)",  "alpha, beta (deg)",
+                                           "p, q, r (deg/s)", "phi (unwrapped), theta (deg)",
+                                           "altitude (m)",    "surface positions (deg)"};
 static const plot_item plot_items[] = {
     {"velocities/vt-mps", "airspeed", 1.0, 0, 0, 0},
     {"aero/alpha-rad", "alpha", DEG, 1, 0, 0},
@@ -166,7 +167,8 @@ static size_t summary_markers(const cJSON *sum, f16d_svg_marker *mk, char (*labe
 {
     size_t m = 0;
     const cJSON *ev;
-    cJSON_ArrayForEach(ev, cJSON_GetObjectItemCaseSensitive(sum, "events")) {
+    cJSON_ArrayForEach(ev, cJSON_GetObjectItemCaseSensitive(sum, "events"))
+    {
         if (m == cap)
             return m;
         const char *lab = cJSON_GetStringValue(cJSON_GetObjectItem(ev, "label"));
@@ -180,7 +182,8 @@ static size_t summary_markers(const cJSON *sum, f16d_svg_marker *mk, char (*labe
     }
     const cJSON *warnings = cJSON_GetObjectItemCaseSensitive(sum, "warnings");
     int i = 0;
-    cJSON_ArrayForEach(ev, cJSON_GetObjectItemCaseSensitive(sum, "envelope_exits")) {
+    cJSON_ArrayForEach(ev, cJSON_GetObjectItemCaseSensitive(sum, "envelope_exits"))
+    {
         if (m == cap)
             return m;
         /* the warning's words without its "t = ... s: " */
@@ -240,8 +243,8 @@ int run_write_plot(const char *svg_path, const char *title, const run_log *log,
             y[i] = log->rows[i * nc + (size_t)col] * plot_items[k].scale;
         if (plot_items[k].unwrap)
             unwrap_deg(y, n);
-        series[n_series] = (f16d_svg_series){plot_items[k].label, y, 1, panel_map[p],
-                                             plot_items[k].dashed};
+        series[n_series] =
+            (f16d_svg_series){plot_items[k].label, y, 1, panel_map[p], plot_items[k].dashed};
         n_series++;
     }
     /* the other recorded quantities (a scenario's record list, the paths
@@ -263,7 +266,9 @@ int run_write_plot(const char *svg_path, const char *title, const run_log *log,
             unit = info.unit;
         double scale = strcmp(unit, "rad") == 0 || strcmp(unit, "rad/s") == 0 ? DEG : 1.0;
         snprintf(extra_titles[n_extra], sizeof extra_titles[n_extra], "%s (%s)", log->columns[c],
-                 scale != 1.0 ? (strcmp(unit, "rad") == 0 ? "deg" : "deg/s") : *unit ? unit : "-");
+                 scale != 1.0 ? (strcmp(unit, "rad") == 0 ? "deg" : "deg/s")
+                 : *unit      ? unit
+                              : "-");
         titles[n_panels] = extra_titles[n_extra];
         double *y = data + (n_series + 1) * n;
         for (size_t i = 0; i < n; i++)
@@ -277,14 +282,25 @@ int run_write_plot(const char *svg_path, const char *title, const run_log *log,
         snprintf(note, sizeof note, "%zu more recorded quantities are in the CSV", n_more);
 
     cJSON *sum = summary_json ? cJSON_Parse(summary_json) : NULL;
-    size_t cap = (size_t)cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(sum, "events")) +
-                 (size_t)cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(sum, "envelope_exits")) +
-                 1;
+    size_t cap =
+        (size_t)cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(sum, "events")) +
+        (size_t)cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(sum, "envelope_exits")) + 1;
     f16d_svg_marker *markers = calloc(cap, sizeof *markers);
-    char (*labels)[200] = calloc(cap, sizeof *labels);
+    char(*labels)[200] = calloc(cap, sizeof *labels);
     size_t m = markers && labels ? summary_markers(sum, markers, labels, cap) : 0;
-    f16d_svg_plot plot = {title,    data,   1, n, titles,           n_panels, series, n_series,
-                          markers,  m,      0, 0, n_more ? note : NULL};
+    f16d_svg_plot plot = {title,
+                          data,
+                          1,
+                          n,
+                          titles,
+                          n_panels,
+                          series,
+                          n_series,
+                          markers,
+                          m,
+                          0,
+                          0,
+                          n_more ? note : NULL};
     int rc = f16di_svg_write(svg_path, &plot, err, err_len) == F16D_OK ? 0 : -1;
     free(markers);
     free(labels);
@@ -300,13 +316,14 @@ void run_print_summary(const char *summary_json, const run_log *log)
     const cJSON *events = cJSON_GetObjectItemCaseSensitive(sum, "events");
     const cJSON *ev;
     printf("events fired: %d\n", cJSON_GetArraySize(events));
-    cJSON_ArrayForEach(ev, events) {
+    cJSON_ArrayForEach(ev, events)
+    {
         const char *lab = cJSON_GetStringValue(cJSON_GetObjectItem(ev, "label"));
         printf("  t = %8.3f s  %-18s %s%s%s\n",
                cJSON_GetNumberValue(cJSON_GetObjectItem(ev, "t_s")),
                cJSON_GetStringValue(cJSON_GetObjectItem(ev, "type")),
-               cJSON_GetStringValue(cJSON_GetObjectItem(ev, "change")),
-               lab && *lab ? "  — " : "", lab && *lab ? lab : "");
+               cJSON_GetStringValue(cJSON_GetObjectItem(ev, "change")), lab && *lab ? "  — " : "",
+               lab && *lab ? lab : "");
     }
     const cJSON *g = cJSON_GetObjectItemCaseSensitive(sum, "ground_impact");
     if (g)
@@ -319,19 +336,18 @@ void run_print_summary(const char *summary_json, const run_log *log)
     if (cJSON_GetArraySize(fin) > 0) {
         printf("final state:\n");
         const cJSON *it;
-        cJSON_ArrayForEach(it, fin)
-            if (strncmp(it->string, "damage/", 7) != 0 || it->valuedouble != 0.0)
-                printf("  %-32s %.6g\n", it->string, it->valuedouble);
+        cJSON_ArrayForEach(it, fin) if (strncmp(it->string, "damage/", 7) != 0 ||
+                                        it->valuedouble != 0.0)
+            printf("  %-32s %.6g\n", it->string, it->valuedouble);
     }
     const cJSON *mn = cJSON_GetObjectItemCaseSensitive(sum, "min");
     const cJSON *mx = cJSON_GetObjectItemCaseSensitive(sum, "max");
     if (cJSON_GetArraySize(mn) > 0) {
         printf("extremes of the logged quantities:\n");
         const cJSON *it;
-        cJSON_ArrayForEach(it, mn)
-            if (strcmp(it->string, "sim/time-sec") != 0)
-                printf("  %-32s min %12.6g  max %12.6g\n", it->string, it->valuedouble,
-                       cJSON_GetNumberValue(cJSON_GetObjectItem(mx, it->string)));
+        cJSON_ArrayForEach(it, mn) if (strcmp(it->string, "sim/time-sec") != 0)
+            printf("  %-32s min %12.6g  max %12.6g\n", it->string, it->valuedouble,
+                   cJSON_GetNumberValue(cJSON_GetObjectItem(mx, it->string)));
     } else if (log && log->n_rows > 0) {
         printf("extremes of the logged quantities:\n");
         for (size_t c = 0; c < log->n_columns; c++) {

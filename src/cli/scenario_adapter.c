@@ -31,14 +31,22 @@ static char *dup_str(const char *s)
 const char *scen_kind_name(scen_kind k)
 {
     switch (k) {
-    case SCEN_OK: return "ok";
-    case SCEN_BAD_OPTION: return "bad_option";
-    case SCEN_LOAD_ERROR: return "load_error";
-    case SCEN_NOT_SCENARIO: return "not_a_scenario";
-    case SCEN_RUNTIME_ERROR: return "runtime_error";
-    case SCEN_BUDGET: return "budget";
-    case SCEN_INTERRUPTED: return "interrupted";
-    case SCEN_FAULT: return "fault";
+    case SCEN_OK:
+        return "ok";
+    case SCEN_BAD_OPTION:
+        return "bad_option";
+    case SCEN_LOAD_ERROR:
+        return "load_error";
+    case SCEN_NOT_SCENARIO:
+        return "not_a_scenario";
+    case SCEN_RUNTIME_ERROR:
+        return "runtime_error";
+    case SCEN_BUDGET:
+        return "budget";
+    case SCEN_INTERRUPTED:
+        return "interrupted";
+    case SCEN_FAULT:
+        return "fault";
     }
     return "unknown";
 }
@@ -115,8 +123,10 @@ int scen_limits_from_args(const char *cmdname, const scen_limit_args *a, const c
     }
     if (a->cpu_seen) {
         if (!(a->cpu_limit_s >= 0) || a->cpu_limit_s > 1e9) {
-            cli_error(cmdname, "--cpu-limit %g: expected a number of CPU seconds >= 0 (0 = no "
-                      "limit)", a->cpu_limit_s);
+            cli_error(cmdname,
+                      "--cpu-limit %g: expected a number of CPU seconds >= 0 (0 = no "
+                      "limit)",
+                      a->cpu_limit_s);
             return -1;
         }
         opt->cpu_limit_s = a->cpu_limit_s;
@@ -215,10 +225,10 @@ static void collect_unused(f16d_lua *eng, const cli_list *sets, scen_outcome *ou
             return;
         memcpy(name, item, n);
         name[n] = '\0';
-        char **p = f16d_lua_param_used(eng, name)
-                       ? NULL
-                       : (char **)realloc(out->unused_params,
-                                          (out->n_unused_params + 1) * sizeof *p);
+        char **p =
+            f16d_lua_param_used(eng, name)
+                ? NULL
+                : (char **)realloc(out->unused_params, (out->n_unused_params + 1) * sizeof *p);
         if (!p) {
             free(name);
             continue;

@@ -16,12 +16,12 @@
 
 typedef struct scen_options {
     uint64_t seed;
-    int seed_given;          /* else the engine's default seed */
-    double dt_s, until_s;    /* 0 = the scenario's own */
-    const cli_list *sets;    /* "name=value" items, may be NULL */
-    const char *csv_path;    /* NULL = no CSV log */
-    const char *json_path;   /* NULL = no JSON summary */
-    int evaluate;            /* evaluate the expectations */
+    int seed_given;        /* else the engine's default seed */
+    double dt_s, until_s;  /* 0 = the scenario's own */
+    const cli_list *sets;  /* "name=value" items, may be NULL */
+    const char *csv_path;  /* NULL = no CSV log */
+    const char *json_path; /* NULL = no JSON summary */
+    int evaluate;          /* evaluate the expectations */
     /* budgets: the engine's defaults unless given (0 = unlimited) */
     uint64_t instruction_limit;
     int instructions_given;
@@ -29,12 +29,12 @@ typedef struct scen_options {
     int memory_given;
     double cpu_limit_s, cpu_per_sim_s; /* the CPU-time watchdog (f16d_lua_config) */
     int cpu_given, cpu_per_sim_given;
-    const char *envelope_policy;  /* "warn"/"stop"/"ignore" over the scenario's, or NULL */
-    const char *physics;          /* "seed"/"consistent" over the scenario's sims, or NULL */
-    const char *ground_policy;    /* "stop"/"continue" over the scenario's sims, or NULL */
-    f16d_warning_callback warn;   /* envelope warnings, one line each, or NULL */
+    const char *envelope_policy; /* "warn"/"stop"/"ignore" over the scenario's, or NULL */
+    const char *physics;         /* "seed"/"consistent" over the scenario's sims, or NULL */
+    const char *ground_policy;   /* "stop"/"continue" over the scenario's sims, or NULL */
+    f16d_warning_callback warn;  /* envelope warnings, one line each, or NULL */
     void *warn_user;
-    const char *source_text;      /* run this text (named `path`) instead of reading the file */
+    const char *source_text; /* run this text (named `path`) instead of reading the file */
 } scen_options;
 
 /* The limits of the command line, as parsed (a value and its seen flag). */
@@ -45,23 +45,32 @@ typedef struct scen_limit_args {
 /* The option entries --cpu-limit, --cpu-per-sim-second, --instructions and
  * --memory-mb of the scen_limit_args `a`, for a command's option table
  * (the limits of each scenario the command runs). */
-#define SCEN_LIMIT_OPTIONS(a)                                                                     \
-    {"--cpu-limit", CLI_OPT_NUMBER, "S",                                                          \
-     "CPU seconds to load and set up a scenario, also the base of its run's (default 5; 0 = "    \
-     "no limit)",                                                                                 \
-     &(a).cpu_limit_s, &(a).cpu_seen},                                                            \
-        {"--cpu-per-sim-second", CLI_OPT_NUMBER, "S",                                             \
-         "CPU seconds a run may use per simulated second, on top (default 1)", &(a).cpu_per_sim_s, \
-         &(a).cpu_per_sim_seen},                                                                  \
-        {"--instructions", CLI_OPT_NUMBER, "N",                                                   \
-         "Lua instruction budget, e.g. 1e8: counted at every instruction, slow (default: not "    \
-         "counted)",                                                                              \
-         &(a).instructions, &(a).instr_seen},                                                     \
-    {                                                                                             \
-        "--memory-mb", CLI_OPT_NUMBER, "N",                                                       \
-            "memory limit in MiB: the Lua heap and the C memory a script causes (default 256; 0 " \
-            "= unlimited)",                                                                       \
-            &(a).memory_mb, &(a).mem_seen                                                         \
+#define SCEN_LIMIT_OPTIONS(a)                                                                      \
+    {"--cpu-limit",                                                                                \
+     CLI_OPT_NUMBER,                                                                               \
+     "S",                                                                                          \
+     "CPU seconds to load and set up a scenario, also the base of its run's (default 5; 0 = "      \
+     "no limit)",                                                                                  \
+     &(a).cpu_limit_s,                                                                             \
+     &(a).cpu_seen},                                                                               \
+        {"--cpu-per-sim-second",                                                                   \
+         CLI_OPT_NUMBER,                                                                           \
+         "S",                                                                                      \
+         "CPU seconds a run may use per simulated second, on top (default 1)",                     \
+         &(a).cpu_per_sim_s,                                                                       \
+         &(a).cpu_per_sim_seen},                                                                   \
+        {"--instructions",                                                                         \
+         CLI_OPT_NUMBER,                                                                           \
+         "N",                                                                                      \
+         "Lua instruction budget, e.g. 1e8: counted at every instruction, slow (default: not "     \
+         "counted)",                                                                               \
+         &(a).instructions,                                                                        \
+         &(a).instr_seen},                                                                         \
+    {                                                                                              \
+        "--memory-mb", CLI_OPT_NUMBER, "N",                                                        \
+            "memory limit in MiB: the Lua heap and the C memory a script causes (default 256; 0 "  \
+            "= unlimited)",                                                                        \
+            &(a).memory_mb, &(a).mem_seen                                                          \
     }
 /* The limits into opt; --envelope POLICY checked. Returns 0, or prints the
  * error for cmdname and returns -1. */
@@ -91,8 +100,8 @@ typedef struct scen_expect {
 
 typedef struct scen_outcome {
     scen_kind kind;
-    char *error;         /* message (with traceback) when kind != SCEN_OK */
-    char *name;          /* the scenario's name, or "" */
+    char *error; /* message (with traceback) when kind != SCEN_OK */
+    char *name;  /* the scenario's name, or "" */
     scen_expect *expects;
     size_t n_expects, n_failed;
     char **unused_params; /* --set names the scenario never read (after a complete run) */

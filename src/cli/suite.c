@@ -49,7 +49,7 @@ typedef struct discovery {
     size_t n, cap;
     f16d_file_id *dirs; /* directories entered in this walk */
     size_t n_dirs, cap_dirs;
-    int follow_links;   /* the second walk */
+    int follow_links; /* the second walk */
 } discovery;
 
 static int grow(void **items, size_t *cap, size_t n, size_t size)
@@ -310,8 +310,10 @@ static int shard_from_env(unsigned *k, unsigned *n)
     if (!has_id && !has_count)
         return 0;
     if (!has_id || !has_count) {
-        cli_error("test", "%s is set but %s is not: cannot tell this task's shard (give "
-                  "--shard K/N)", has_id ? "SLURM_ARRAY_TASK_ID" : "SLURM_ARRAY_TASK_COUNT",
+        cli_error("test",
+                  "%s is set but %s is not: cannot tell this task's shard (give "
+                  "--shard K/N)",
+                  has_id ? "SLURM_ARRAY_TASK_ID" : "SLURM_ARRAY_TASK_COUNT",
                   has_id ? "SLURM_ARRAY_TASK_COUNT" : "SLURM_ARRAY_TASK_ID");
         return -1;
     }
@@ -321,7 +323,8 @@ static int shard_from_env(unsigned *k, unsigned *n)
         (getenv("SLURM_ARRAY_TASK_MIN") && env_uint("SLURM_ARRAY_TASK_MIN", UINT32_MAX, &min) != 0))
         return -1;
     if (count < 1 || min > id || id - min >= count) {
-        cli_error("test", "SLURM_ARRAY_TASK_ID=%llu minus SLURM_ARRAY_TASK_MIN=%llu is not "
+        cli_error("test",
+                  "SLURM_ARRAY_TASK_ID=%llu minus SLURM_ARRAY_TASK_MIN=%llu is not "
                   "in 0..SLURM_ARRAY_TASK_COUNT-1 (COUNT=%llu): not a shard",
                   (unsigned long long)id, (unsigned long long)min, (unsigned long long)count);
         return -1;
@@ -400,20 +403,18 @@ int cli_test(int argc, char **argv)
         {"--timeout", CLI_OPT_NUMBER, "S", "seconds per scenario before it is killed (300)",
          &timeout, NULL},
         {"--junit", CLI_OPT_STRING, "FILE", "write a JUnit XML report", &junit, NULL},
-        {"--json", CLI_OPT_STRING, "FILE", "write a JSON report (for 'report merge')", &json,
-         NULL},
+        {"--json", CLI_OPT_STRING, "FILE", "write a JSON report (for 'report merge')", &json, NULL},
         {"--tap", CLI_OPT_FLAG, NULL, "TAP 13 on stdout even on a terminal", &tap, NULL},
-        {"--shard", CLI_OPT_STRING, "K/N",
-         "run the K-th of N deterministic parts (1 <= K <= N)", &shard, NULL},
-        {"--seed", CLI_OPT_UINT, "S", "base seed of random profiles (default 1; 0..2^64-1)",
-         &seed, NULL},
-        {"--repeat", CLI_OPT_UINT, "K", "run each file K times with derived seeds (1)",
-         &repeat, NULL},
+        {"--shard", CLI_OPT_STRING, "K/N", "run the K-th of N deterministic parts (1 <= K <= N)",
+         &shard, NULL},
+        {"--seed", CLI_OPT_UINT, "S", "base seed of random profiles (default 1; 0..2^64-1)", &seed,
+         NULL},
+        {"--repeat", CLI_OPT_UINT, "K", "run each file K times with derived seeds (1)", &repeat,
+         NULL},
         {"--set", CLI_OPT_LIST, "NAME=VALUE",
          "scenario parameter of every case, as for run (repeatable)", &sets, NULL},
         {"--filter", CLI_OPT_STRING, "PATTERN",
-         "file names matching a glob (with '/': paths), or paths containing it",
-         &filter, NULL},
+         "file names matching a glob (with '/': paths), or paths containing it", &filter, NULL},
         {"--list", CLI_OPT_FLAG, NULL, "print this shard's cases and exit", &list_only, NULL},
         {"--envelope", CLI_OPT_STRING, "POLICY",
          "validity envelope of every scenario: warn, stop or ignore", &envelope, NULL},
@@ -423,7 +424,8 @@ int cli_test(int argc, char **argv)
         SCEN_LIMIT_OPTIONS(limits),
         {NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
-        "test", "PATH... [options]",
+        "test",
+        "PATH... [options]",
         "Runs every scenario file under PATH (directories recursively, *.lua, sorted)\n"
         "in parallel worker processes and reports each expectation.",
         "Sharding: with no --shard, SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT (minus\n"
@@ -435,7 +437,9 @@ int cli_test(int argc, char **argv)
         "Exit status: 0 all passed; 1 an expectation failed or a scenario crashed,\n"
         "timed out or exceeded its budget; 2 a file cannot be loaded or bad usage;\n"
         "3 stopped (SIGINT, SIGTERM, SIGHUP: workers killed, no reports) or internal fault.\n",
-        opts, 1, (size_t)-1};
+        opts,
+        1,
+        (size_t)-1};
     char **pos = NULL;
     size_t npos = 0;
     int rc = cli_parse(&cmd, argc, argv, &pos, &npos);

@@ -39,13 +39,13 @@ typedef struct suite_expect {
 
 typedef struct suite_case {
     char *path;
-    unsigned repeat;     /* 0-based repeat index */
+    unsigned repeat; /* 0-based repeat index */
     uint64_t seed;
     case_status status;
-    char *error_kind;    /* "" or crash, timeout, budget, runtime_error, ... */
-    char *error;         /* "" or the message */
-    char *name;          /* the scenario's own name, or "" */
-    char *output;        /* what the worker printed (truncated), or "" */
+    char *error_kind; /* "" or crash, timeout, budget, runtime_error, ... */
+    char *error;      /* "" or the message */
+    char *name;       /* the scenario's own name, or "" */
+    char *output;     /* what the worker printed (truncated), or "" */
     double time_s;
     suite_expect *expects;
     size_t n_expects;
@@ -58,7 +58,7 @@ typedef struct suite_report {
     char **sets;               /* the --set NAME=VALUE items, in order (owned) */
     size_t n_sets;
     double time_s;
-    char timestamp[32];        /* ISO 8601 UTC start time */
+    char timestamp[32]; /* ISO 8601 UTC start time */
     suite_case *cases;
     size_t n_cases;
 } suite_report;

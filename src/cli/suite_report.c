@@ -15,11 +15,16 @@
 const char *suite_status_name(case_status s)
 {
     switch (s) {
-    case CASE_PASS: return "pass";
-    case CASE_FAIL: return "fail";
-    case CASE_ERROR: return "error";
-    case CASE_LOAD_ERROR: return "load_error";
-    case CASE_SKIP: return "skip";
+    case CASE_PASS:
+        return "pass";
+    case CASE_FAIL:
+        return "fail";
+    case CASE_ERROR:
+        return "error";
+    case CASE_LOAD_ERROR:
+        return "load_error";
+    case CASE_SKIP:
+        return "skip";
     }
     return "error";
 }
@@ -41,11 +46,21 @@ void suite_totals_of(const suite_report *r, suite_totals *t)
         const suite_case *c = &r->cases[i];
         t->cases++;
         switch (c->status) {
-        case CASE_PASS: t->passed++; break;
-        case CASE_FAIL: t->failed++; break;
-        case CASE_ERROR: t->errors++; break;
-        case CASE_LOAD_ERROR: t->load_errors++; break;
-        case CASE_SKIP: t->skipped++; break;
+        case CASE_PASS:
+            t->passed++;
+            break;
+        case CASE_FAIL:
+            t->failed++;
+            break;
+        case CASE_ERROR:
+            t->errors++;
+            break;
+        case CASE_LOAD_ERROR:
+            t->load_errors++;
+            break;
+        case CASE_SKIP:
+            t->skipped++;
+            break;
         }
         t->expectations += c->n_expects;
         for (size_t k = 0; k < c->n_expects; k++)

@@ -248,7 +248,8 @@ static void tally_unused(param_tally *t, const cli_list *sets, const cJSON *unus
         return;
     t->complete++;
     const cJSON *u;
-    cJSON_ArrayForEach(u, unused) {
+    cJSON_ArrayForEach(u, unused)
+    {
         const char *name = cJSON_GetStringValue(u);
         for (size_t i = 0; name && i < sets->n; i++) {
             size_t n = strcspn(sets->items[i], "=");
@@ -295,7 +296,8 @@ static void finish(worker *w, suite_case *c, int wstatus, double timeout_s, para
     c->expects = n ? calloc(n, sizeof *c->expects) : NULL;
     const cJSON *e;
     size_t failed = 0;
-    cJSON_ArrayForEach(e, ex) {
+    cJSON_ArrayForEach(e, ex)
+    {
         if (!c->expects)
             break;
         suite_expect *x = &c->expects[c->n_expects++];
@@ -531,8 +533,9 @@ static void warn_unused_params(const run_state *st)
     const cli_list *sets = st->plan->sets;
     for (size_t i = 0; sets && st->tally.unused && i < sets->n; i++)
         if (st->tally.complete > 0 && st->tally.unused[i] == st->tally.complete)
-            fprintf(stderr, "f16damage test: warning: parameter '%.*s' was not used by any "
-                            "scenario\n",
+            fprintf(stderr,
+                    "f16damage test: warning: parameter '%.*s' was not used by any "
+                    "scenario\n",
                     (int)strcspn(sets->items[i], "="), sets->items[i]);
 }
 
@@ -573,8 +576,8 @@ int suite_execute(const suite_plan *plan)
         return CLI_OK;
     }
     if (rep.n_cases == 0)
-        fprintf(stderr, "f16damage test: no scenario files in this shard (%u/%u)\n",
-                plan->shard_k, plan->shard_n);
+        fprintf(stderr, "f16damage test: no scenario files in this shard (%u/%u)\n", plan->shard_k,
+                plan->shard_n);
 
     run_state st;
     memset(&st, 0, sizeof st);

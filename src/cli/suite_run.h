@@ -30,7 +30,7 @@ typedef struct suite_plan {
     int cpu_given, cpu_per_sim_given;
     const char *envelope_policy;
     const char *ground_policy; /* --ground, or NULL */
-    const cli_list *sets; /* --set NAME=VALUE of every case (checked) */
+    const cli_list *sets;      /* --set NAME=VALUE of every case (checked) */
 } suite_plan;
 
 /* Runs the plan; returns the exit code. SIGINT, SIGTERM and SIGHUP stop

@@ -22,10 +22,14 @@ static double z(double v)
 static const char *trim_status_name(f16d_status st)
 {
     switch (st) {
-    case F16D_OK: return "ok";
-    case F16D_E_TRIM_NO_CONVERGENCE: return "no_convergence";
-    case F16D_E_TRIM_LIMIT: return "limit";
-    default: return "error";
+    case F16D_OK:
+        return "ok";
+    case F16D_E_TRIM_NO_CONVERGENCE:
+        return "no_convergence";
+    case F16D_E_TRIM_LIMIT:
+        return "limit";
+    default:
+        return "error";
     }
 }
 
@@ -53,12 +57,15 @@ int cli_trim(int argc, char **argv)
         {"--json", CLI_OPT_FLAG, NULL, "machine-readable JSON on stdout", &json, NULL},
         {NULL, 0, NULL, NULL, NULL, NULL}};
     const cli_command cmd = {
-        "trim", "--altitude-m A --airspeed-mps V [options]",
+        "trim",
+        "--altitude-m A --airspeed-mps V [options]",
         "Trims the aircraft for steady flight and prints throttle, surfaces, attitude,\n"
         "rates, power, the residual and the status.",
         "Exit status: 0 trimmed; 2 bad arguments; 3 the trim did not converge or needs a\n"
         "control beyond its limit (the result is printed with its status).\n",
-        opts, 0, 0};
+        opts,
+        0,
+        0};
     char **pos = NULL;
     size_t npos = 0;
     int rc = cli_parse(&cmd, argc, argv, &pos, &npos);

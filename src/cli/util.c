@@ -60,8 +60,7 @@ char *cli_read_file(const char *path, size_t *len_out, char *err, size_t err_len
     if (strcmp(path, "-") != 0) {
         /* the library's one reader: a FIFO or a device is refused, not waited on */
         char *text = NULL;
-        if (f16di_read_regular_file(path, (size_t)1 << 30, &text, len_out, err, err_len) !=
-            F16D_OK)
+        if (f16di_read_regular_file(path, (size_t)1 << 30, &text, len_out, err, err_len) != F16D_OK)
             return NULL;
         return text;
     }

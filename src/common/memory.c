@@ -6,4 +6,7 @@
 
 #include "f16damage.h"
 
-F16D_API void f16d_free(void *p) { free(p); }
+F16D_API void f16d_free(void *p)
+{
+    free(p);
+}

@@ -22,7 +22,7 @@
 #include "model/units.h"
 
 void f16di_deltas_coefficients(const f16d_aircraft *ac, const double *f, f16d_physics physics,
-                              f16d_damage_effects *fx)
+                               f16d_damage_effects *fx)
 {
     const double S_base = ac->S_base, b_base = ac->b_base, cbar_base = ac->cbar_base;
     double cy = 0.0, cx = 0.0, cz = 0.0, my = 0.0;
@@ -77,14 +77,14 @@ F16D_API f16d_status f16d_damage_deltas(const f16d_damage *damage, double alpha_
      * equations allow (+-90 deg, as for the state) they only extrapolate */
     if (!(fabs(alpha_rad) < 0.5 * F16D_PI) || !(fabs(beta_rad) < 0.5 * F16D_PI))
         return f16di_dmg_fail_const(damage, F16D_E_INVALID_ARG,
-                                   "deltas: alpha %g rad and beta %g rad must be within +-90 deg "
-                                   "(+-1.5708 rad)",
-                                   alpha_rad, beta_rad);
+                                    "deltas: alpha %g rad and beta %g rad must be within +-90 deg "
+                                    "(+-1.5708 rad)",
+                                    alpha_rad, beta_rad);
     if (damage->physics != F16D_PHYSICS_SEED)
         return f16di_dmg_fail_const(damage, F16D_E_STATE,
-                                   "deltas: physics \"consistent\" has no additive deltas; its "
-                                   "damage is shares of the base coefficients "
-                                   "(f16d_damage_aero_shares)");
+                                    "deltas: physics \"consistent\" has no additive deltas; its "
+                                    "damage is shares of the base coefficients "
+                                    "(f16d_damage_aero_shares)");
     fx = &damage->fx;
     out->Cy = fx->Cy_alpha * alpha_rad;
     out->Cx = fx->Cx0;

@@ -54,7 +54,7 @@ static double plus_zero(double v)
 }
 
 void f16di_shares_coefficients(const f16d_aircraft *ac, const double *f, f16d_physics physics,
-                              f16d_aero_shares *sh)
+                               f16d_aero_shares *sh)
 {
     const share_totals t = healthy_totals(ac);
     double ly[3] = {0.0, 0.0, 0.0}, dy[3] = {0.0, 0.0, 0.0}, jy[3] = {0.0, 0.0, 0.0};
@@ -64,7 +64,7 @@ void f16di_shares_coefficients(const f16d_aircraft *ac, const double *f, f16d_ph
         return; /* seed: the specification's deltas only */
     for (size_t i = 0; i < ac->n; i++) {
         const f16d_section *s = &ac->sec[i];
-        const double fs = f[i];   /* f_s */
+        const double fs = f[i];     /* f_s */
         if (s->type == SEC_VTAIL) { /* the healthy fin's part of Clp, Clr, Cnp */
             sh->fin_healthy_zz_m2 += F16D_K_VT * s->r[2] * s->r[2];
             sh->fin_healthy_xz_m2 += F16D_K_VT * s->x_arm * s->r[2];

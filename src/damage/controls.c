@@ -37,8 +37,7 @@ int f16di_surface_channel(int surface, size_t n)
 }
 
 /* One entry applied to value v of channel ch. */
-static f16d_status apply_entry(const f16d_ctl_entry *e, double t, int ch, double v,
-                               double *out)
+static f16d_status apply_entry(const f16d_ctl_entry *e, double t, int ch, double v, double *out)
 {
     if (e->fn != NULL) {
         double r = v;
@@ -66,9 +65,8 @@ static f16d_status apply_entry(const f16d_ctl_entry *e, double t, int ch, double
     return F16D_OK;
 }
 
-f16d_status f16di_ctl_map(const f16d_ctl_entry *ctl, size_t n_ctl, f16d_physics physics,
-                         double t_s, const double *u_cmd, size_t n, double *u_eff,
-                         int *failed_surface)
+f16d_status f16di_ctl_map(const f16d_ctl_entry *ctl, size_t n_ctl, f16d_physics physics, double t_s,
+                          const double *u_cmd, size_t n, double *u_eff, int *failed_surface)
 {
     double u[F16D_U_COUNT], half[F16D_U_COUNT];
     int shared[F16D_U_COUNT] = {0, 0, 0, 0};
@@ -104,8 +102,8 @@ f16d_status f16di_ctl_map(const f16d_ctl_entry *ctl, size_t n_ctl, f16d_physics 
     return F16D_OK;
 }
 
-F16D_API f16d_status f16d_damage_map_controls(f16d_damage *damage, double t_s,
-                                              const double *u_cmd, size_t n, double *u_eff)
+F16D_API f16d_status f16d_damage_map_controls(f16d_damage *damage, double t_s, const double *u_cmd,
+                                              size_t n, double *u_eff)
 {
     size_t i;
     int surface = SURF_NONE;
@@ -115,26 +113,25 @@ F16D_API f16d_status f16d_damage_map_controls(f16d_damage *damage, double t_s,
         return F16D_E_INVALID_ARG;
     if (u_cmd == NULL || u_eff == NULL || (n != 3 && n != 4))
         return f16di_dmg_fail(damage, F16D_E_INVALID_ARG,
-                             "map_controls: need a command vector of 3 or 4 elements (n = %zu)",
-                             n);
+                              "map_controls: need a command vector of 3 or 4 elements (n = %zu)",
+                              n);
     for (i = 0; i < n; i++)
         if (!isfinite(u_cmd[i]))
-            return f16di_dmg_fail(damage, F16D_E_INVALID_ARG,
-                                 "map_controls: command %zu is %g", i, u_cmd[i]);
+            return f16di_dmg_fail(damage, F16D_E_INVALID_ARG, "map_controls: command %zu is %g", i,
+                                  u_cmd[i]);
     /* A scripted logic that adds or clears logic while the list is mapped
      * is refused (in_map). */
     damage->in_map++;
-    st = f16di_ctl_map(damage->ctl, damage->n_ctl, damage->physics, t_s, u_cmd, n, u_eff,
-                      &surface);
+    st = f16di_ctl_map(damage->ctl, damage->n_ctl, damage->physics, t_s, u_cmd, n, u_eff, &surface);
     damage->in_map--;
     if (st != F16D_OK)
         return f16di_dmg_fail(damage, st, "control logic on '%s' failed at t = %g s (channel %d)",
-                             f16d_surface_name(surface), t_s, f16di_surface_channel(surface, n));
+                              f16d_surface_name(surface), t_s, f16di_surface_channel(surface, n));
     return F16D_OK;
 }
 
 void f16di_surface_effectiveness(const f16d_aircraft *ac, const double *f, f16d_physics physics,
-                                double eff[F16D_U_COUNT])
+                                 double eff[F16D_U_COUNT])
 {
     double surf[SURF_COUNT] = {1.0, 1.0, 1.0, 1.0, 1.0};
     size_t i;
@@ -168,22 +165,21 @@ F16D_API f16d_status f16d_damage_add_control_logic(f16d_damage *damage, const ch
     if (fn == NULL)
         return f16di_dmg_fail(damage, F16D_E_INVALID_ARG, "control logic: function is NULL");
     s = f16di_surface_from_name(surface);
-    if (s == SURF_NONE)
-    {
+    if (s == SURF_NONE) {
         char hint[200];
         return f16di_dmg_fail(damage, F16D_E_UNKNOWN_NAME, "control logic: unknown surface '%s' %s",
-                             surface != NULL ? surface : "(null)",
-                             f16di_surface_hint(surface, hint, sizeof hint));
+                              surface != NULL ? surface : "(null)",
+                              f16di_surface_hint(surface, hint, sizeof hint));
     }
     if (damage->in_map)
         return f16di_dmg_fail(damage, F16D_E_STATE,
-                             "control logic: not added from a control logic function (the "
-                             "controls are being mapped)");
+                              "control logic: not added from a control logic function (the "
+                              "controls are being mapped)");
     if (damage->inert)
         return F16D_OK; /* checked, not added */
     {
-        void *p = f16di_dmg_grow(damage->ctl, &damage->cap_ctl, damage->n_ctl + 1,
-                                sizeof *damage->ctl);
+        void *p =
+            f16di_dmg_grow(damage->ctl, &damage->cap_ctl, damage->n_ctl + 1, sizeof *damage->ctl);
         if (p == NULL)
             return f16di_dmg_fail(damage, F16D_E_NOMEM, "control logic: out of memory");
         damage->ctl = p;
@@ -204,7 +200,7 @@ F16D_API void f16d_damage_clear_control_logic(f16d_damage *damage)
         return;
     if (damage->in_update || damage->in_map) {
         (void)f16di_dmg_fail(damage, F16D_E_STATE,
-                            "clear_control_logic: not allowed from a callback");
+                             "clear_control_logic: not allowed from a callback");
         return;
     }
     /* Keeps the built-in failures, in their order. */

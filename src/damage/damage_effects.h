@@ -19,8 +19,8 @@ typedef struct f16d_damage_effects {
     /* Mass properties: base + (section sum now - section sum healthy)
      * (DESIGN 4.5); exactly the base plant when healthy. */
     double mass_kg;
-    double cg_m[3];           /* r_cg relative to the healthy CG */
-    double inertia_kgm2[6];   /* Jxx, Jyy, Jzz, Jxy, Jxz, Jyz; products as +integral(xy dm) */
+    double cg_m[3];         /* r_cg relative to the healthy CG */
+    double inertia_kgm2[6]; /* Jxx, Jyy, Jzz, Jxy, Jxz, Jyz; products as +integral(xy dm) */
 
     /* Reference geometry ratios (DESIGN 4.6): specification aggregate now /
      * aggregate healthy, for S, b and cbar; exactly 1.0 when healthy. */

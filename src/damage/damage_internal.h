@@ -30,15 +30,15 @@ typedef struct f16d_section {
     char name[F16D_NAME_MAX];
     f16d_sec_type type;
     f16d_sec_side side;
-    int control;          /* f16d_surface carried, or SURF_NONE */
-    double A;             /* A_s: area, m^2 */
-    double c;             /* c_s: chord, m */
-    double m;             /* m_s: mass, kg */
-    double r[3];          /* r_s: CG position, m (y_s = r[1] is the span station) */
-    double I[6];          /* I^loc_s: xx, yy, zz, xy, xz, yz about its own CG, kg m^2 */
-    double cla;           /* Cl_alpha,s: 1/rad */
-    double cd0;           /* CD0,s */
-    double x_arm;         /* x^arm_s: m */
+    int control;  /* f16d_surface carried, or SURF_NONE */
+    double A;     /* A_s: area, m^2 */
+    double c;     /* c_s: chord, m */
+    double m;     /* m_s: mass, kg */
+    double r[3];  /* r_s: CG position, m (y_s = r[1] is the span station) */
+    double I[6];  /* I^loc_s: xx, yy, zz, xy, xz, yz about its own CG, kg m^2 */
+    double cla;   /* Cl_alpha,s: 1/rad */
+    double cd0;   /* CD0,s */
+    double x_arm; /* x^arm_s: m */
     int is_balance;
 } f16d_section;
 
@@ -56,23 +56,23 @@ typedef struct f16d_aggregates {
 
 struct f16d_aircraft {
     char name[96];
-    size_t n;                          /* N: number of sections */
+    size_t n; /* N: number of sections */
     f16d_section sec[F16D_MAX_SECTIONS];
     /* Base plant constants (the healthy aircraft the plant models). */
     double base_mass_kg, base_J[6];
     double base_S_m2, base_b_m, base_cbar_m;
     /* Healthy section values, fixed at load. */
     f16d_mass_sums healthy;
-    f16d_aggregates healthy_agg;       /* S_base, b_half sum, cbar_base */
-    double S_base, b_base, cbar_base;  /* delta normalisation (spec) */
+    f16d_aggregates healthy_agg;      /* S_base, b_half sum, cbar_base */
+    double S_base, b_base, cbar_base; /* delta normalisation (spec) */
 };
 
 /* One entry of state.control_failures, in insertion order. */
 typedef struct f16d_ctl_entry {
     int surface; /* f16d_surface */
     f16d_failure_mode mode;
-    double jam_position_rad; /* u^jam */
-    double efficiency;       /* eta */
+    double jam_position_rad;  /* u^jam */
+    double efficiency;        /* eta */
     f16d_control_logic_fn fn; /* non-NULL: scripted control logic */
     void *user;
 } f16d_ctl_entry;
@@ -94,13 +94,13 @@ struct f16d_damage {
     int inert; /* events never take effect, control logic is not added */
 
     /* --- damage state D(t) --- */
-    double f[F16D_MAX_SECTIONS];   /* f_s: section loss fractions */
-    f16d_ctl_entry *ctl;           /* control_failures, insertion order */
+    double f[F16D_MAX_SECTIONS]; /* f_s: section loss fractions */
+    f16d_ctl_entry *ctl;         /* control_failures, insertion order */
     size_t n_ctl, cap_ctl;
-    f16d_engine_state engine;      /* tau, hard_failure */
-    double dm_struct;              /* dm_struct, kg */
-    double dr_struct[3];           /* dr_struct, m */
-    double dJ_struct[6];           /* dJ_struct: xx, yy, zz, xy, xz, yz */
+    f16d_engine_state engine; /* tau, hard_failure */
+    double dm_struct;         /* dm_struct, kg */
+    double dr_struct[3];      /* dr_struct, m */
+    double dJ_struct[6];      /* dJ_struct: xx, yy, zz, xy, xz, yz */
 
     /* --- profile, injected events, log --- */
     f16d_pending *prof; /* the scheduled profile, in insertion order */
@@ -126,8 +126,8 @@ struct f16d_damage {
     int in_map;    /* inside map_controls: the failure list may not change */
 
     /* --- cached results of the last recompute --- */
-    f16d_mass_sums sums;   /* spec sums now */
-    f16d_aggregates agg;   /* S, b, cbar now */
+    f16d_mass_sums sums; /* spec sums now */
+    f16d_aggregates agg; /* S, b, cbar now */
     f16d_damage_effects fx;
     uint64_t recomputes;
 
@@ -155,7 +155,7 @@ void f16di_dmg_clear_state(f16d_damage *d);
 /* geometry.c */
 /* *where (may be NULL) receives the section node being read when it fails. */
 f16d_status f16di_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, const char *src,
-                                     char *err, size_t err_len, const cJSON **where);
+                                      char *err, size_t err_len, const cJSON **where);
 /* Index of the section called `name` in the aircraft, or -1. */
 int f16di_section_index_of(const f16d_aircraft *ac, const char *name);
 /* "(sections: a, b, ...; did you mean 'x'?)" for the unknown section
@@ -172,10 +172,10 @@ f16d_status f16di_event_apply(f16d_damage *d, const f16d_event *ev, char *change
 /* The damage state D(t) an event operator changes, by reference into its
  * owner (a damage handle, or one aircraft of a batch). */
 typedef struct f16di_dmg_ref {
-    double *f;                  /* f_s */
-    f16d_ctl_entry *ctl;        /* control_failures, room for *n_ctl + 1 */
+    double *f;           /* f_s */
+    f16d_ctl_entry *ctl; /* control_failures, room for *n_ctl + 1 */
     size_t *n_ctl;
-    f16d_engine_state *engine;  /* tau, hard_failure */
+    f16d_engine_state *engine; /* tau, hard_failure */
     double *dm_struct, *dr_struct, *dJ_struct;
 } f16di_dmg_ref;
 /* The section (section_loss) or surface (control_failure) an event
@@ -203,8 +203,8 @@ double f16di_mass_max_kg(const f16d_aircraft *ac);
 double f16di_surface_travel_rad(int surface);
 
 /* mass_props.c */
-void f16di_mass_sums_eval(const f16d_aircraft *ac, const double *f, double dm,
-                         const double *dr, const double *dJ, f16d_mass_sums *out);
+void f16di_mass_sums_eval(const f16d_aircraft *ac, const double *f, double dm, const double *dr,
+                          const double *dJ, f16d_mass_sums *out);
 void f16di_aggregates_eval(const f16d_aircraft *ac, const double *f, f16d_aggregates *out);
 /* 1 if the tensor (xx, yy, zz, xy, xz, yz; products +integral) is
  * positive semi-definite (definite if strict) and its principal moments
@@ -215,29 +215,28 @@ void f16di_inertia_principal(const double J[6], double ev[3]);
 
 /* aero_deltas.c */
 void f16di_deltas_coefficients(const f16d_aircraft *ac, const double *f, f16d_physics physics,
-                              f16d_damage_effects *fx);
+                               f16d_damage_effects *fx);
 
 /* aero_shares.c: physics "consistent" share factors (zero under seed). */
 void f16di_shares_coefficients(const f16d_aircraft *ac, const double *f, f16d_physics physics,
-                              f16d_aero_shares *sh);
+                               f16d_aero_shares *sh);
 
 /* controls.c */
 void f16di_surface_effectiveness(const f16d_aircraft *ac, const double *f, f16d_physics physics,
-                                double eff[F16D_U_COUNT]);
+                                 double eff[F16D_U_COUNT]);
 int f16di_surface_channel(int surface, size_t n);
 /* u_cmd (n = 3 or 4, finite) -> u_eff through the entries ctl[0..n_ctl)
  * in order; on a failing scripted entry *failed_surface names it. */
-f16d_status f16di_ctl_map(const f16d_ctl_entry *ctl, size_t n_ctl, f16d_physics physics,
-                          double t_s, const double *u_cmd, size_t n, double *u_eff,
-                          int *failed_surface);
+f16d_status f16di_ctl_map(const f16d_ctl_entry *ctl, size_t n_ctl, f16d_physics physics, double t_s,
+                          const double *u_cmd, size_t n, double *u_eff, int *failed_surface);
 
 /* effects.c: every cached effect of the damage state given by its parts
  * (f_s, dm/dr/dJ_struct, the engine) into sums, agg and fx; fx->version is
  * left alone. f16di_dmg_recompute: the same on a handle, version bumped. */
 void f16di_effects_eval(const f16d_aircraft *ac, const double *f, double dm_struct,
                         const double dr_struct[3], const double dJ_struct[6],
-                        const f16d_engine_state *engine, f16d_physics physics,
-                        f16d_mass_sums *sums, f16d_aggregates *agg, f16d_damage_effects *fx);
+                        const f16d_engine_state *engine, f16d_physics physics, f16d_mass_sums *sums,
+                        f16d_aggregates *agg, f16d_damage_effects *fx);
 void f16di_dmg_recompute(f16d_damage *d);
 
 /* random_profile.c: the generator in parts. A plan is a random spec
@@ -257,12 +256,12 @@ f16d_status f16di_random_plan_make(const f16d_aircraft *ac, const f16d_random_sp
                                    f16di_random_plan *plan, char *err, size_t err_len);
 void f16di_random_seed(f16di_rng *r, uint64_t seed);
 size_t f16di_random_event_count(const f16di_random_plan *plan, f16di_rng *r);
-void f16di_random_events_draw(const f16d_aircraft *ac, const f16di_random_plan *plan,
-                              f16di_rng *r, f16d_event *ev, size_t n);
+void f16di_random_events_draw(const f16d_aircraft *ac, const f16di_random_plan *plan, f16di_rng *r,
+                              f16d_event *ev, size_t n);
 
 /* profile_json.c: event <-> JSON. */
 f16d_status f16di_event_from_cjson(const cJSON *obj, const char *ctx, f16d_event *ev, char *err,
-                                  size_t err_len);
+                                   size_t err_len);
 cJSON *f16di_event_to_cjson(const f16d_event *ev);
 /* Replaces d's profile by events (already checked); keeps it on failure. */
 f16d_status f16di_dmg_set_profile(f16d_damage *d, const f16d_event *events, size_t n);

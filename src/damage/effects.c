@@ -16,9 +16,9 @@
 #include "damage/damage_internal.h"
 
 void f16di_effects_eval(const f16d_aircraft *ac, const double *f, double dm_struct,
-                       const double dr_struct[3], const double dJ_struct[6],
-                       const f16d_engine_state *engine, f16d_physics physics,
-                       f16d_mass_sums *sums, f16d_aggregates *agg, f16d_damage_effects *fx)
+                        const double dr_struct[3], const double dJ_struct[6],
+                        const f16d_engine_state *engine, f16d_physics physics, f16d_mass_sums *sums,
+                        f16d_aggregates *agg, f16d_damage_effects *fx)
 {
     int k;
 
@@ -46,7 +46,7 @@ void f16di_effects_eval(const f16d_aircraft *ac, const double *f, double dm_stru
 void f16di_dmg_recompute(f16d_damage *d)
 {
     f16di_effects_eval(&d->ac, d->f, d->dm_struct, d->dr_struct, d->dJ_struct, &d->engine,
-                      d->physics, &d->sums, &d->agg, &d->fx);
+                       d->physics, &d->sums, &d->agg, &d->fx);
     d->fx.version++;
     d->recomputes++;
 }

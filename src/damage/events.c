@@ -25,7 +25,10 @@ const char *f16di_event_label(const f16d_event *ev)
     return f16d_event_type_name(ev->type);
 }
 
-static int terminated(const char *s, size_t cap) { return memchr(s, '\0', cap) != NULL; }
+static int terminated(const char *s, size_t cap)
+{
+    return memchr(s, '\0', cap) != NULL;
+}
 
 f16d_status f16di_event_check(f16d_damage *d, const f16d_event *ev)
 {
@@ -38,11 +41,11 @@ f16d_status f16di_event_check(f16d_damage *d, const f16d_event *ev)
     lab = f16di_event_label(ev);
     if ((unsigned)ev->type > 3u)
         return f16di_dmg_fail(d, F16D_E_UNKNOWN_NAME, "event '%s': unknown event type %d", lab,
-                             (int)ev->type);
+                              (int)ev->type);
     if (!isfinite(ev->trigger_time_s) || ev->trigger_time_s < 0.0)
         return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                             "event '%s': trigger_time %g must be a finite time >= 0", lab,
-                             ev->trigger_time_s);
+                              "event '%s': trigger_time %g must be a finite time >= 0", lab,
+                              ev->trigger_time_s);
     switch (ev->type) {
     case F16D_EVENT_SECTION_LOSS: {
         double f = ev->section_loss.loss_fraction;
@@ -50,14 +53,14 @@ f16d_status f16di_event_check(f16d_damage *d, const f16d_event *ev)
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG, "event '%s': section name too long", lab);
         if (f16di_section_index_of(&d->ac, ev->section_loss.section) < 0) {
             char hint[400];
-            return f16di_dmg_fail(d, F16D_E_UNKNOWN_NAME, "event '%s': unknown section '%s' %s",
-                                 lab, ev->section_loss.section,
-                                 f16di_section_hint(&d->ac, ev->section_loss.section, hint,
-                                                    sizeof hint));
+            return f16di_dmg_fail(
+                d, F16D_E_UNKNOWN_NAME, "event '%s': unknown section '%s' %s", lab,
+                ev->section_loss.section,
+                f16di_section_hint(&d->ac, ev->section_loss.section, hint, sizeof hint));
         }
         if (!(f >= 0.0 && f <= 1.0)) /* false for NaN too */
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                 "event '%s': loss_fraction %g outside [0, 1]", lab, f);
+                                  "event '%s': loss_fraction %g outside [0, 1]", lab, f);
         break;
     }
     case F16D_EVENT_CONTROL_FAILURE: {
@@ -66,21 +69,21 @@ f16d_status f16di_event_check(f16d_damage *d, const f16d_event *ev)
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG, "event '%s': surface name too long", lab);
         if (f16di_surface_from_name(ev->control_failure.surface) == SURF_NONE) {
             char hint[200];
-            return f16di_dmg_fail(d, F16D_E_UNKNOWN_NAME, "event '%s': unknown surface '%s' %s",
-                                 lab, ev->control_failure.surface,
-                                 f16di_surface_hint(ev->control_failure.surface, hint,
-                                                    sizeof hint));
+            return f16di_dmg_fail(
+                d, F16D_E_UNKNOWN_NAME, "event '%s': unknown surface '%s' %s", lab,
+                ev->control_failure.surface,
+                f16di_surface_hint(ev->control_failure.surface, hint, sizeof hint));
         }
         if ((unsigned)ev->control_failure.mode > 4u)
             return f16di_dmg_fail(d, F16D_E_UNKNOWN_NAME, "event '%s': unknown failure mode %d",
-                                 lab, (int)ev->control_failure.mode);
+                                  lab, (int)ev->control_failure.mode);
         if (!(eta >= 0.0 && eta <= 1.0))
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG, "event '%s': efficiency %g outside [0, 1]",
-                                 lab, eta);
+                                  lab, eta);
         if (!isfinite(ev->control_failure.jam_position_rad))
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                 "event '%s': jam_position_rad %g is not finite", lab,
-                                 ev->control_failure.jam_position_rad);
+                                  "event '%s': jam_position_rad %g is not finite", lab,
+                                  ev->control_failure.jam_position_rad);
         {
             /* a surface cannot stop beyond its travel (physical.c) */
             const int surf = f16di_surface_from_name(ev->control_failure.surface);
@@ -88,11 +91,11 @@ f16d_status f16di_event_check(f16d_damage *d, const f16d_event *ev)
             if (ev->control_failure.mode == F16D_FAILURE_JAM &&
                 !(fabs(ev->control_failure.jam_position_rad) <= travel))
                 return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                     "event '%s': jam_position_rad %g outside the travel of %s "
-                                     "(+-%.4g rad, +-%g deg)",
-                                     lab, ev->control_failure.jam_position_rad,
-                                     ev->control_failure.surface, travel,
-                                     travel * 180.0 / 3.14159265358979323846);
+                                      "event '%s': jam_position_rad %g outside the travel of %s "
+                                      "(+-%.4g rad, +-%g deg)",
+                                      lab, ev->control_failure.jam_position_rad,
+                                      ev->control_failure.surface, travel,
+                                      travel * 180.0 / 3.14159265358979323846);
         }
         break;
     }
@@ -100,24 +103,24 @@ f16d_status f16di_event_check(f16d_damage *d, const f16d_event *ev)
         double tau = ev->engine_failure.thrust_factor;
         if (!(tau >= 0.0 && tau <= 1.0))
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                 "event '%s': thrust_factor %g outside [0, 1]", lab, tau);
+                                  "event '%s': thrust_factor %g outside [0, 1]", lab, tau);
         break;
     }
     case F16D_EVENT_STRUCTURAL_CHANGE: {
         const double *v = &ev->structural_change.mass_delta_kg;
         if (!isfinite(*v))
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG, "event '%s': mass_delta_kg %g not finite",
-                                 lab, *v);
+                                  lab, *v);
         for (k = 0; k < 3; k++)
             if (!isfinite(ev->structural_change.cg_shift_m[k]))
                 return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                     "event '%s': cg_shift_m[%d] %g not finite", lab, k,
-                                     ev->structural_change.cg_shift_m[k]);
+                                      "event '%s': cg_shift_m[%d] %g not finite", lab, k,
+                                      ev->structural_change.cg_shift_m[k]);
         for (k = 0; k < 6; k++)
             if (!isfinite(ev->structural_change.inertia_delta_kgm2[k]))
                 return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                     "event '%s': inertia_delta[%d] %g not finite", lab, k,
-                                     ev->structural_change.inertia_delta_kgm2[k]);
+                                      "event '%s': inertia_delta[%d] %g not finite", lab, k,
+                                      ev->structural_change.inertia_delta_kgm2[k]);
         /* A single change cannot remove more than the whole aircraft, add
          * more than the heaviest physical one, move the CG further than the
          * airframe is long or wide, or add a moment no mass inside the
@@ -125,13 +128,13 @@ f16d_status f16di_event_check(f16d_damage *d, const f16d_event *ev)
          * when they fire. */
         if (!(d->ac.base_mass_kg + *v > 0.0))
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                 "event '%s': mass_delta_kg %g would leave no mass (base %g kg)",
-                                 lab, *v, d->ac.base_mass_kg);
+                                  "event '%s': mass_delta_kg %g would leave no mass (base %g kg)",
+                                  lab, *v, d->ac.base_mass_kg);
         if (!(d->ac.base_mass_kg + *v <= f16di_mass_max_kg(&d->ac)))
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                 "event '%s': mass_delta_kg %g would make the aircraft heavier "
-                                 "than 10 times its base mass (%g kg)",
-                                 lab, *v, d->ac.base_mass_kg);
+                                  "event '%s': mass_delta_kg %g would make the aircraft heavier "
+                                  "than 10 times its base mass (%g kg)",
+                                  lab, *v, d->ac.base_mass_kg);
         {
             double lo[3], hi[3], R2 = 0.0;
             f16di_airframe_box(&d->ac, lo, hi);
@@ -140,18 +143,19 @@ f16d_status f16di_event_check(f16d_damage *d, const f16d_event *ev)
                 R2 += size * size;
                 if (!(fabs(ev->structural_change.cg_shift_m[k]) <= size))
                     return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                         "event '%s': cg_shift_m[%d] %g m is larger than the "
-                                         "airframe (%g m along %c)",
-                                         lab, k, ev->structural_change.cg_shift_m[k], size,
-                                         "xyz"[k]);
+                                          "event '%s': cg_shift_m[%d] %g m is larger than the "
+                                          "airframe (%g m along %c)",
+                                          lab, k, ev->structural_change.cg_shift_m[k], size,
+                                          "xyz"[k]);
             }
             const double Jmax = f16di_mass_max_kg(&d->ac) * R2;
             for (k = 0; k < 6; k++)
                 if (!(fabs(ev->structural_change.inertia_delta_kgm2[k]) <= Jmax))
                     return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                         "event '%s': inertia_delta[%d] %g kg m^2 is more than "
-                                         "any mass inside the airframe can have (%g kg m^2)",
-                                         lab, k, ev->structural_change.inertia_delta_kgm2[k], Jmax);
+                                          "event '%s': inertia_delta[%d] %g kg m^2 is more than "
+                                          "any mass inside the airframe can have (%g kg m^2)",
+                                          lab, k, ev->structural_change.inertia_delta_kgm2[k],
+                                          Jmax);
         }
         break;
     }
@@ -186,7 +190,7 @@ static void put_failure(const f16di_dmg_ref *s, int surface, const f16d_event *e
 }
 
 void f16di_event_phi(const f16di_dmg_ref *s, const f16d_event *ev, int target,
-                    const f16d_aircraft *ac, char *change, size_t cap)
+                     const f16d_aircraft *ac, char *change, size_t cap)
 {
     int k;
     switch (ev->type) {
@@ -211,8 +215,8 @@ void f16di_event_phi(const f16di_dmg_ref *s, const f16d_event *ev, int target,
                      ev->control_failure.jam_position_rad);
             break;
         case F16D_FAILURE_EFFICIENCY_LOSS:
-            snprintf(change, cap, "%s %s -> efficiency_loss %.15g", f16d_surface_name(target),
-                     prev, ev->control_failure.efficiency);
+            snprintf(change, cap, "%s %s -> efficiency_loss %.15g", f16d_surface_name(target), prev,
+                     ev->control_failure.efficiency);
             break;
         default:
             snprintf(change, cap, "%s %s -> %s", f16d_surface_name(target), prev,
@@ -248,9 +252,12 @@ void f16di_event_phi(const f16di_dmg_ref *s, const f16d_event *ev, int target,
 int f16di_event_target(const f16d_aircraft *ac, const f16d_event *ev)
 {
     switch (ev->type) {
-    case F16D_EVENT_SECTION_LOSS: return f16di_section_index_of(ac, ev->section_loss.section);
-    case F16D_EVENT_CONTROL_FAILURE: return f16di_surface_from_name(ev->control_failure.surface);
-    default: return -1;
+    case F16D_EVENT_SECTION_LOSS:
+        return f16di_section_index_of(ac, ev->section_loss.section);
+    case F16D_EVENT_CONTROL_FAILURE:
+        return f16di_surface_from_name(ev->control_failure.surface);
+    default:
+        return -1;
     }
 }
 
@@ -265,7 +272,7 @@ f16d_status f16di_event_apply(f16d_damage *d, const f16d_event *ev, char *change
         d->ctl = p;
     }
     const f16di_dmg_ref s = {d->f,          d->ctl,       &d->n_ctl,   &d->engine,
-                            &d->dm_struct, d->dr_struct, d->dJ_struct};
+                             &d->dm_struct, d->dr_struct, d->dJ_struct};
     f16di_event_phi(&s, ev, f16di_event_target(&d->ac, ev), &d->ac, change, cap);
     return F16D_OK;
 }

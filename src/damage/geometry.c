@@ -42,8 +42,8 @@ const char *f16di_section_hint(const f16d_aircraft *ac, const char *name, char *
 }
 
 /* Reads {"xx","yy","zz", optional "xy","xz","yz"} into I[6]. */
-static f16d_status get_tensor(const cJSON *obj, const char *field, int required,
-                              const char *ctx, double I[6], char *err, size_t err_len)
+static f16d_status get_tensor(const cJSON *obj, const char *field, int required, const char *ctx,
+                              double I[6], char *err, size_t err_len)
 {
     static const char *const keys[] = {"xx", "yy", "zz", "xy", "xz", "yz", NULL};
     const cJSON *t = cJSON_GetObjectItemCaseSensitive(obj, field);
@@ -58,7 +58,7 @@ static f16d_status get_tensor(const cJSON *obj, const char *field, int required,
     }
     if (!cJSON_IsObject(t)) {
         f16di_json_errf(err, err_len, "%s: field '%s': expected an object {xx, yy, zz, xz}, got %s",
-                       ctx, field, f16di_json_type_name(t));
+                        ctx, field, f16di_json_type_name(t));
         return F16D_E_PARSE;
     }
     snprintf(sub, sizeof sub, "%s: field '%s'", ctx, field);
@@ -75,10 +75,21 @@ static f16d_status get_tensor(const cJSON *obj, const char *field, int required,
 static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f16d_section *s,
                                  char *err, size_t err_len)
 {
-    static const char *const fields[] = {"name", "type", "side", "area_m2", "chord_m",
-                                         "mass_kg", "cg_m", "inertia_local_kgm2",
-                                         "cl_alpha_per_rad", "cd0", "x_arm_m", "control",
-                                         "balance", "comment", NULL};
+    static const char *const fields[] = {"name",
+                                         "type",
+                                         "side",
+                                         "area_m2",
+                                         "chord_m",
+                                         "mass_kg",
+                                         "cg_m",
+                                         "inertia_local_kgm2",
+                                         "cl_alpha_per_rad",
+                                         "cd0",
+                                         "x_arm_m",
+                                         "control",
+                                         "balance",
+                                         "comment",
+                                         NULL};
     char ctx[F16D_ERRMSG_MAX], buf[F16D_NAME_MAX];
     const cJSON *ctl;
     f16d_status st;
@@ -89,7 +100,7 @@ static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f
     snprintf(ctx, sizeof ctx, "%s: section #%zu", src, idx);
     if (!cJSON_IsObject(js)) {
         f16di_json_errf(err, err_len, "%s: expected an object, got %s", ctx,
-                       f16di_json_type_name(js));
+                        f16di_json_type_name(js));
         return F16D_E_PARSE;
     }
     if ((st = f16di_json_get_string(js, "name", 1, ctx, s->name, sizeof s->name, err, err_len)))
@@ -118,9 +129,9 @@ static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f
     if ((st = f16di_json_get_string(js, "type", 1, ctx, buf, sizeof buf, err, err_len)))
         return st;
     if ((k = f16di_section_type_from_name(buf)) < 0) {
-        f16di_json_errf(err, err_len,
-                       "%s: field 'type': unknown type '%s' (wing, stab, vtail, control, fuselage)",
-                       ctx, buf);
+        f16di_json_errf(
+            err, err_len,
+            "%s: field 'type': unknown type '%s' (wing, stab, vtail, control, fuselage)", ctx, buf);
         return F16D_E_PARSE;
     }
     s->type = (f16d_sec_type)k;
@@ -128,7 +139,7 @@ static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f
         return st;
     if ((k = f16di_section_side_from_name(buf)) < 0) {
         f16di_json_errf(err, err_len, "%s: field 'side': unknown side '%s' (left, right, center)",
-                       ctx, buf);
+                        ctx, buf);
         return F16D_E_PARSE;
     }
     s->side = (f16d_sec_side)k;
@@ -146,9 +157,9 @@ static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f
         for (k = 0; k < 3; k++) {
             if (cJSON_GetObjectItemCaseSensitive(js, derived[k]) != NULL) {
                 f16di_json_errf(err, err_len,
-                               "%s: field '%s': not allowed on the balance section "
-                               "(it is derived from the base mass properties)",
-                               ctx, derived[k]);
+                                "%s: field '%s': not allowed on the balance section "
+                                "(it is derived from the base mass properties)",
+                                ctx, derived[k]);
                 return F16D_E_PARSE;
             }
         }
@@ -167,7 +178,7 @@ static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f
             if (s->control == SURF_NONE) {
                 char hint[200];
                 f16di_json_errf(err, err_len, "%s: field 'control': unknown surface '%s' %s", ctx,
-                               buf, f16di_surface_hint(buf, hint, sizeof hint));
+                                buf, f16di_surface_hint(buf, hint, sizeof hint));
                 return F16D_E_PARSE;
             }
         }
@@ -175,8 +186,10 @@ static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f
 
     /* Physical ranges. */
     if (s->A < 0.0 || s->c < 0.0 || s->m < 0.0 || s->cd0 < 0.0) {
-        const char *f = s->A < 0.0 ? "area_m2" : s->c < 0.0 ? "chord_m"
-                                             : s->m < 0.0 ? "mass_kg" : "cd0";
+        const char *f = s->A < 0.0   ? "area_m2"
+                        : s->c < 0.0 ? "chord_m"
+                        : s->m < 0.0 ? "mass_kg"
+                                     : "cd0";
         double v = s->A < 0.0 ? s->A : s->c < 0.0 ? s->c : s->m < 0.0 ? s->m : s->cd0;
         f16di_json_errf(err, err_len, "%s: field '%s': %g is negative", ctx, f, v);
         return F16D_E_PARSE;
@@ -184,16 +197,16 @@ static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f
     if (!s->is_balance) {
         if (s->I[0] < 0.0 || s->I[1] < 0.0 || s->I[2] < 0.0 || !f16di_inertia_physical(s->I, 0)) {
             f16di_json_errf(err, err_len,
-                           "%s: field 'inertia_local_kgm2': unphysical tensor (xx %g, yy %g, "
-                           "zz %g): negative or breaks the triangle inequality",
-                           ctx, s->I[0], s->I[1], s->I[2]);
+                            "%s: field 'inertia_local_kgm2': unphysical tensor (xx %g, yy %g, "
+                            "zz %g): negative or breaks the triangle inequality",
+                            ctx, s->I[0], s->I[1], s->I[2]);
             return F16D_E_PARSE;
         }
     }
-    if (s->type == SEC_WING && ((s->side == SIDE_LEFT && s->r[1] > 0.0) ||
-                                (s->side == SIDE_RIGHT && s->r[1] < 0.0))) {
+    if (s->type == SEC_WING &&
+        ((s->side == SIDE_LEFT && s->r[1] > 0.0) || (s->side == SIDE_RIGHT && s->r[1] < 0.0))) {
         f16di_json_errf(err, err_len, "%s: field 'cg_m': y = %g is on the wrong side for side '%s'",
-                       ctx, s->r[1], f16di_section_side_name(s->side));
+                        ctx, s->r[1], f16di_section_side_name(s->side));
         return F16D_E_PARSE;
     }
     return F16D_OK;
@@ -201,11 +214,11 @@ static f16d_status parse_section(const cJSON *js, size_t idx, const char *src, f
 
 /* Reads the optional "base" block: the base plant's mass properties and
  * reference geometry. */
-static f16d_status parse_base(const cJSON *root, const char *src, f16d_aircraft *ac,
-                              int *have_mass, int *have_geom, char *err, size_t err_len)
+static f16d_status parse_base(const cJSON *root, const char *src, f16d_aircraft *ac, int *have_mass,
+                              int *have_geom, char *err, size_t err_len)
 {
-    static const char *const fields[] = {"mass_kg", "inertia_kgm2", "S_m2", "b_m", "cbar_m",
-                                         "comment", NULL};
+    static const char *const fields[] = {"mass_kg", "inertia_kgm2", "S_m2", "b_m",
+                                         "cbar_m",  "comment",      NULL};
     const cJSON *b = cJSON_GetObjectItemCaseSensitive(root, "base");
     char ctx[F16D_ERRMSG_MAX];
     double geo[3] = {-1.0, -1.0, -1.0};
@@ -217,7 +230,7 @@ static f16d_status parse_base(const cJSON *root, const char *src, f16d_aircraft 
     snprintf(ctx, sizeof ctx, "%s: base", src);
     if (!cJSON_IsObject(b)) {
         f16di_json_errf(err, err_len, "%s: expected an object, got %s", ctx,
-                       f16di_json_type_name(b));
+                        f16di_json_type_name(b));
         return F16D_E_PARSE;
     }
     if ((st = f16di_json_check_fields(b, fields, ctx, err, err_len)) != F16D_OK)
@@ -229,7 +242,7 @@ static f16d_status parse_base(const cJSON *root, const char *src, f16d_aircraft 
             return st;
         if (!(ac->base_mass_kg > 0.0) || !f16di_inertia_physical(ac->base_J, 1)) {
             f16di_json_errf(err, err_len, "%s: mass_kg %g / inertia_kgm2 are unphysical", ctx,
-                           ac->base_mass_kg);
+                            ac->base_mass_kg);
             return F16D_E_PARSE;
         }
         *have_mass = 1;
@@ -243,7 +256,10 @@ static f16d_status parse_base(const cJSON *root, const char *src, f16d_aircraft 
             continue;
         if (!(geo[k] > 0.0)) {
             f16di_json_errf(err, err_len, "%s: field '%s': %g must be positive", ctx,
-                           k == 0 ? "S_m2" : k == 1 ? "b_m" : "cbar_m", geo[k]);
+                            k == 0   ? "S_m2"
+                            : k == 1 ? "b_m"
+                                     : "cbar_m",
+                            geo[k]);
             return F16D_E_PARSE;
         }
     }
@@ -284,9 +300,9 @@ static f16d_status derive_balance(f16d_aircraft *ac, size_t bi, const char *src,
     mb = ac->base_mass_kg - (msum[SIDE_CENTER] + (msum[SIDE_LEFT] + msum[SIDE_RIGHT]));
     if (!(mb > 0.0)) {
         f16di_json_errf(err, err_len,
-                       "%s: section '%s': unphysical balance: mass %g kg (base mass %g kg is "
-                       "less than the other sections' total)",
-                       src, b->name, mb, ac->base_mass_kg);
+                        "%s: section '%s': unphysical balance: mass %g kg (base mass %g kg is "
+                        "less than the other sections' total)",
+                        src, b->name, mb, ac->base_mass_kg);
         return F16D_E_PARSE;
     }
     for (k = 0; k < 3; k++)
@@ -306,9 +322,9 @@ static f16d_status derive_balance(f16d_aircraft *ac, size_t bi, const char *src,
     I[5] = ac->base_J[5] - others.J[5] - mb * b->r[1] * b->r[2];
     if (!f16di_inertia_physical(I, 1)) {
         f16di_json_errf(err, err_len,
-                       "%s: section '%s': unphysical balance: local inertia xx %g, yy %g, zz %g, "
-                       "xz %g kg m^2 is not positive definite or breaks the triangle inequality",
-                       src, b->name, I[0], I[1], I[2], I[4]);
+                        "%s: section '%s': unphysical balance: local inertia xx %g, yy %g, zz %g, "
+                        "xz %g kg m^2 is not positive definite or breaks the triangle inequality",
+                        src, b->name, I[0], I[1], I[2], I[4]);
         return F16D_E_PARSE;
     }
     b->m = mb;
@@ -317,10 +333,10 @@ static f16d_status derive_balance(f16d_aircraft *ac, size_t bi, const char *src,
 }
 
 f16d_status f16di_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, const char *src,
-                                     char *err, size_t err_len, const cJSON **where)
+                                      char *err, size_t err_len, const cJSON **where)
 {
     static const char *const fields[] = {"aircraft", "description", "units", "base",
-                                         "sections", "comment", NULL};
+                                         "sections", "comment",     NULL};
     const cJSON *secs, *js, *balance_node = NULL;
     double zero[F16D_MAX_SECTIONS] = {0.0}, z3[3] = {0.0, 0.0, 0.0}, z6[6] = {0};
     int have_mass, have_geom, balance = -1;
@@ -336,20 +352,20 @@ f16d_status f16di_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, cons
     if ((st = f16di_json_check_fields(root, fields, src, err, err_len)) != F16D_OK)
         return st;
     if ((st = f16di_json_get_string(root, "aircraft", 0, src, ac->name, sizeof ac->name, err,
-                                   err_len)))
+                                    err_len)))
         return st;
     if ((st = parse_base(root, src, ac, &have_mass, &have_geom, err, err_len)) != F16D_OK)
         return st;
     secs = cJSON_GetObjectItemCaseSensitive(root, "sections");
     if (!cJSON_IsArray(secs) || cJSON_GetArraySize(secs) == 0) {
         f16di_json_errf(err, err_len, "%s: field 'sections': expected a non-empty array, got %s",
-                       src, f16di_json_type_name(secs));
+                        src, f16di_json_type_name(secs));
         return F16D_E_PARSE;
     }
     n = (size_t)cJSON_GetArraySize(secs);
     if (n > F16D_MAX_SECTIONS) {
         f16di_json_errf(err, err_len, "%s: %zu sections, more than the limit of %d", src, n,
-                       F16D_MAX_SECTIONS);
+                        F16D_MAX_SECTIONS);
         return F16D_E_PARSE;
     }
     i = 0;
@@ -362,16 +378,17 @@ f16d_status f16di_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, cons
             return st;
         for (j = 0; j < i; j++) {
             if (strcmp(ac->sec[j].name, s->name) == 0) {
-                f16di_json_errf(err, err_len, "%s: section '%s': duplicate name (also section #%zu)",
-                               src, s->name, j);
+                f16di_json_errf(err, err_len,
+                                "%s: section '%s': duplicate name (also section #%zu)", src,
+                                s->name, j);
                 return F16D_E_PARSE;
             }
         }
         if (s->is_balance) {
             if (balance >= 0) {
                 f16di_json_errf(err, err_len,
-                               "%s: section '%s': a second balance section (first: '%s')", src,
-                               s->name, ac->sec[balance].name);
+                                "%s: section '%s': a second balance section (first: '%s')", src,
+                                s->name, ac->sec[balance].name);
                 return F16D_E_PARSE;
             }
             balance = (int)i;
@@ -388,9 +405,9 @@ f16d_status f16di_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, cons
     if (balance >= 0) {
         if (!have_mass) {
             f16di_json_errf(err, err_len,
-                           "%s: section '%s' is the balance section: base.mass_kg and "
-                           "base.inertia_kgm2 are required",
-                           src, ac->sec[balance].name);
+                            "%s: section '%s' is the balance section: base.mass_kg and "
+                            "base.inertia_kgm2 are required",
+                            src, ac->sec[balance].name);
             return F16D_E_PARSE;
         }
         if ((st = derive_balance(ac, (size_t)balance, src, err, err_len)) != F16D_OK)
@@ -413,9 +430,9 @@ f16d_status f16di_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, cons
     ac->cbar_base = ac->healthy_agg.cbar;
     if (!(ac->S_base > 0.0) || !(ac->b_base > 0.0) || !(ac->cbar_base > 0.0)) {
         f16di_json_errf(err, err_len,
-                       "%s: the wing sections give S %g m^2, b %g m, cbar %g m: at least one "
-                       "wing section with positive area, chord and span station is needed",
-                       src, ac->S_base, ac->b_base, ac->cbar_base);
+                        "%s: the wing sections give S %g m^2, b %g m, cbar %g m: at least one "
+                        "wing section with positive area, chord and span station is needed",
+                        src, ac->S_base, ac->b_base, ac->cbar_base);
         return F16D_E_PARSE;
     }
     if (!have_geom) {
@@ -431,8 +448,8 @@ f16d_status f16di_aircraft_from_cjson(f16d_aircraft *ac, const cJSON *root, cons
 /* ------------------------------------------------------------- public API */
 
 F16D_API f16d_status f16d_aircraft_parse_json(f16d_aircraft **out, const char *json, size_t len,
-                                               const char *source_name, char *errmsg,
-                                               size_t errmsg_len)
+                                              const char *source_name, char *errmsg,
+                                              size_t errmsg_len)
 {
     const char *src = source_name != NULL ? source_name : "<geometry>";
     f16d_aircraft *ac;
@@ -463,8 +480,8 @@ F16D_API f16d_status f16d_aircraft_parse_json(f16d_aircraft **out, const char *j
     return F16D_OK;
 }
 
-F16D_API f16d_status f16d_aircraft_load_json(f16d_aircraft **out, const char *path,
-                                              char *errmsg, size_t errmsg_len)
+F16D_API f16d_status f16d_aircraft_load_json(f16d_aircraft **out, const char *path, char *errmsg,
+                                             size_t errmsg_len)
 {
     char *text = NULL;
     size_t len = 0;
@@ -485,11 +502,13 @@ F16D_API f16d_status f16d_aircraft_new_default(f16d_aircraft **out)
 {
     /* The embedded copy of data/f16_sections.json: one source of truth. */
     return f16d_aircraft_parse_json(out, f16di_embedded_geometry_json,
-                                    f16di_embedded_geometry_json_len, "f16_sections.json", NULL,
-                                    0);
+                                    f16di_embedded_geometry_json_len, "f16_sections.json", NULL, 0);
 }
 
-F16D_API void f16d_aircraft_free(f16d_aircraft *aircraft) { free(aircraft); }
+F16D_API void f16d_aircraft_free(f16d_aircraft *aircraft)
+{
+    free(aircraft);
+}
 
 F16D_API size_t f16d_aircraft_section_count(const f16d_aircraft *aircraft)
 {

@@ -167,8 +167,8 @@ F16D_API f16d_status f16d_damage_schedule(f16d_damage *damage, const f16d_event 
         return F16D_E_INVALID_ARG;
     if ((st = f16di_event_check(damage, event)) != F16D_OK)
         return st;
-    f16d_pending *p = f16di_dmg_grow(damage->prof, &damage->cap_prof, damage->n_prof + 1,
-                                     sizeof *damage->prof);
+    f16d_pending *p =
+        f16di_dmg_grow(damage->prof, &damage->cap_prof, damage->n_prof + 1, sizeof *damage->prof);
     if (p == NULL)
         return f16di_dmg_fail(damage, F16D_E_NOMEM, "schedule: out of memory");
     damage->prof = p;
@@ -207,15 +207,14 @@ F16D_API size_t f16d_damage_profile_count(const f16d_damage *damage)
     return damage != NULL ? damage->n_prof : 0;
 }
 
-F16D_API f16d_status f16d_damage_profile_event(const f16d_damage *damage, size_t i,
-                                               f16d_event *out)
+F16D_API f16d_status f16d_damage_profile_event(const f16d_damage *damage, size_t i, f16d_event *out)
 {
     if (damage == NULL || out == NULL)
         return F16D_E_INVALID_ARG;
     if (i >= damage->n_prof)
         return f16di_dmg_fail_const(damage, F16D_E_INVALID_ARG,
-                                   "profile_event: index %zu, the profile has %zu events", i,
-                                   damage->n_prof);
+                                    "profile_event: index %zu, the profile has %zu events", i,
+                                    damage->n_prof);
     *out = damage->prof[i].ev;
     return F16D_OK;
 }
@@ -308,8 +307,7 @@ static void scratch_from(const f16d_damage *d, scratch_state *s)
     memcpy(s->dJ, d->dJ_struct, sizeof s->dJ);
 }
 
-static f16d_status scratch_apply(f16d_damage *d, scratch_state *s, const f16d_event *ev,
-                                 double t_s)
+static f16d_status scratch_apply(f16d_damage *d, scratch_state *s, const f16d_event *ev, double t_s)
 {
     char what[160];
     if (ev->type == F16D_EVENT_SECTION_LOSS) {
@@ -410,8 +408,8 @@ F16D_API f16d_status f16d_damage_update(f16d_damage *damage, double t_prev_s, do
         return busy(damage, "update");
     if (!isfinite(t_prev_s) || !isfinite(t_curr_s) || t_curr_s < t_prev_s)
         return f16di_dmg_fail(damage, F16D_E_INVALID_ARG,
-                             "update: window (%g, %g] is not a finite forward interval", t_prev_s,
-                             t_curr_s);
+                              "update: window (%g, %g] is not a finite forward interval", t_prev_s,
+                              t_curr_s);
     if (damage->inert) /* a healthy reference: nothing ever fires */
         return F16D_OK;
     /* The first window since new or reset includes its start, so an event
@@ -547,8 +545,8 @@ F16D_API f16d_status f16d_damage_log_entry(const f16d_damage *damage, size_t i,
         return F16D_E_INVALID_ARG;
     if (i >= damage->n_log)
         return f16di_dmg_fail_const(damage, F16D_E_INVALID_ARG,
-                                   "log_entry: index %zu, the log has %zu entries", i,
-                                   damage->n_log);
+                                    "log_entry: index %zu, the log has %zu entries", i,
+                                    damage->n_log);
     *out = damage->log[i];
     return F16D_OK;
 }

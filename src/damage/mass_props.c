@@ -21,20 +21,20 @@
 
 #define F16D_PI 3.14159265358979323846
 
-void f16di_mass_sums_eval(const f16d_aircraft *ac, const double *f, double dm,
-                         const double *dr, const double *dJ, f16d_mass_sums *out)
+void f16di_mass_sums_eval(const f16d_aircraft *ac, const double *f, double dm, const double *dr,
+                          const double *dJ, f16d_mass_sums *out)
 {
-    double msum[3] = {0.0, 0.0, 0.0};   /* sum m_eff per side */
-    double mr[3][3] = {{0.0}};          /* sum m_eff r per side */
-    double J[3][6] = {{0.0}};           /* tensor sums per side */
+    double msum[3] = {0.0, 0.0, 0.0}; /* sum m_eff per side */
+    double mr[3][3] = {{0.0}};        /* sum m_eff r per side */
+    double J[3][6] = {{0.0}};         /* tensor sums per side */
     double M, rc[3];
     size_t i;
     int k;
 
     for (i = 0; i < ac->n; i++) {
         const f16d_section *s = &ac->sec[i];
-        double w = 1.0 - f[i];        /* 1 - f_s */
-        double me = s->m * w;         /* m_eff_s */
+        double w = 1.0 - f[i]; /* 1 - f_s */
+        double me = s->m * w;  /* m_eff_s */
         int sd = (int)s->side;
         msum[sd] += me;
         for (k = 0; k < 3; k++)
@@ -112,7 +112,8 @@ static void sym3_eigen(double a[3][3], double ev[3])
             b[i][j] = (a[i][j] - (i == j ? q : 0.0)) / p;
     r = (b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1]) -
          b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0]) +
-         b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0])) / 2.0;
+         b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0])) /
+        2.0;
     if (r <= -1.0)
         phi = F16D_PI / 3.0;
     else if (r >= 1.0)
@@ -146,8 +147,7 @@ int f16di_inertia_physical(const double J[6], int strict)
     }
     /* Triangle inequality of the principal moments (a flat plate is the
      * equality case, so a thin section is accepted). */
-    if (ev[0] + ev[1] < ev[2] - tol || ev[1] + ev[2] < ev[0] - tol ||
-        ev[0] + ev[2] < ev[1] - tol)
+    if (ev[0] + ev[1] < ev[2] - tol || ev[1] + ev[2] < ev[0] - tol || ev[0] + ev[2] < ev[1] - tol)
         return 0;
     return 1;
 }

@@ -69,9 +69,15 @@ static f16d_event engine(double t, double tau, int hard, const char *label)
     return e;
 }
 
-F16D_API size_t f16d_preset_count(void) { return N_PRESETS; }
+F16D_API size_t f16d_preset_count(void)
+{
+    return N_PRESETS;
+}
 
-F16D_API const char *f16d_preset_name(size_t i) { return i < N_PRESETS ? PRESETS[i] : NULL; }
+F16D_API const char *f16d_preset_name(size_t i)
+{
+    return i < N_PRESETS ? PRESETS[i] : NULL;
+}
 
 static int same_name(const char *a, const char *b)
 {
@@ -100,14 +106,13 @@ F16D_API f16d_status f16d_damage_load_preset(f16d_damage *damage, const char *pr
         break;
     case 2:
         ev[n++] = failure(5.0, "stab_left", F16D_FAILURE_JAM, 0.0, 1.0, "stab_left_jam_neutral");
-        ev[n++] = failure(5.0, "stab_right", F16D_FAILURE_JAM, 0.0, 1.0,
-                          "stab_right_jam_neutral");
+        ev[n++] = failure(5.0, "stab_right", F16D_FAILURE_JAM, 0.0, 1.0, "stab_right_jam_neutral");
         break;
     case 3:
-        ev[n++] = failure(5.0, "stab_left", F16D_FAILURE_JAM, -0.1745, 1.0,
-                          "stab_left_jam_pitch_up");
-        ev[n++] = failure(5.0, "stab_right", F16D_FAILURE_JAM, -0.1745, 1.0,
-                          "stab_right_jam_pitch_up");
+        ev[n++] =
+            failure(5.0, "stab_left", F16D_FAILURE_JAM, -0.1745, 1.0, "stab_left_jam_pitch_up");
+        ev[n++] =
+            failure(5.0, "stab_right", F16D_FAILURE_JAM, -0.1745, 1.0, "stab_right_jam_pitch_up");
         break;
     case 4:
         ev[n++] = failure(5.0, "rudder", F16D_FAILURE_LOST, 0.0, 1.0, "rudder_lost");
@@ -122,9 +127,9 @@ F16D_API f16d_status f16d_damage_load_preset(f16d_damage *damage, const char *pr
     default: {
         char hint[400];
         return f16di_dmg_fail(damage, F16D_E_UNKNOWN_NAME, "unknown preset '%s' %s",
-                             preset != NULL ? preset : "(null)",
-                             f16di_names_hint(hint, sizeof hint, "presets", preset ? preset : "",
-                                              PRESETS, N_PRESETS));
+                              preset != NULL ? preset : "(null)",
+                              f16di_names_hint(hint, sizeof hint, "presets", preset ? preset : "",
+                                               PRESETS, N_PRESETS));
     }
     }
     return f16di_dmg_set_profile(damage, ev, n);
@@ -163,21 +168,19 @@ F16D_API f16d_status f16d_damage_preset_stab_efficiency_step(f16d_damage *damage
     n = surfaces_for(surface, s);
     if (n == 0 || (n == 1 && s[0] != SURF_STAB_LEFT && s[0] != SURF_STAB_RIGHT))
         return f16di_dmg_fail(damage, F16D_E_UNKNOWN_NAME,
-                             "stab efficiency step: surface '%s' is not stab_left, stab_right "
-                             "or stab",
-                             surface != NULL ? surface : "(null)");
+                              "stab efficiency step: surface '%s' is not stab_left, stab_right "
+                              "or stab",
+                              surface != NULL ? surface : "(null)");
     for (k = 0; k < n; k++) {
         snprintf(label, sizeof label, "%s_efficiency_%g", f16d_surface_name(s[k]), mu);
-        ev[k] = failure(t_s, f16d_surface_name(s[k]), F16D_FAILURE_EFFICIENCY_LOSS, 0.0, mu,
-                        label);
+        ev[k] = failure(t_s, f16d_surface_name(s[k]), F16D_FAILURE_EFFICIENCY_LOSS, 0.0, mu, label);
     }
     return f16di_dmg_set_profile(damage, ev, (size_t)n);
 }
 
 F16D_API f16d_status f16d_damage_preset_aileron_schedule(f16d_damage *damage, double t_start_s,
-                                                         double dt_between_s,
-                                                         const double *levels, size_t n_levels,
-                                                         const char *surface)
+                                                         double dt_between_s, const double *levels,
+                                                         size_t n_levels, const char *surface)
 {
     f16d_event *ev;
     int s[2], n, k;
@@ -187,16 +190,16 @@ F16D_API f16d_status f16d_damage_preset_aileron_schedule(f16d_damage *damage, do
         return F16D_E_INVALID_ARG;
     if (levels == NULL || n_levels == 0 || n_levels > 10000)
         return f16di_dmg_fail(damage, F16D_E_INVALID_ARG,
-                             "aileron schedule: need 1..10000 efficiency levels");
+                              "aileron schedule: need 1..10000 efficiency levels");
     if (!isfinite(dt_between_s) || dt_between_s < 0.0)
         return f16di_dmg_fail(damage, F16D_E_INVALID_ARG,
-                             "aileron schedule: dt_between %g must be >= 0", dt_between_s);
+                              "aileron schedule: dt_between %g must be >= 0", dt_between_s);
     n = surfaces_for(surface, s);
     if (n == 0 || (n == 1 && s[0] != SURF_AILERON_LEFT && s[0] != SURF_AILERON_RIGHT))
         return f16di_dmg_fail(damage, F16D_E_UNKNOWN_NAME,
-                             "aileron schedule: surface '%s' is not aileron_left, aileron_right "
-                             "or aileron",
-                             surface != NULL ? surface : "(null)");
+                              "aileron schedule: surface '%s' is not aileron_left, aileron_right "
+                              "or aileron",
+                              surface != NULL ? surface : "(null)");
     ev = calloc(n_levels * (size_t)n, sizeof *ev);
     if (ev == NULL)
         return f16di_dmg_fail(damage, F16D_E_NOMEM, "aileron schedule: out of memory");

@@ -37,9 +37,9 @@ static f16d_status payload_inertia(const cJSON *pl, const char *ctx, double dJ[6
     }
     if (!cJSON_IsObject(it)) {
         f16di_json_errf(err, err_len,
-                       "%s: expected [xx, yy, zz, xy] or an object {xx, yy, zz, xy, xz, yz}, "
-                       "got %s",
-                       sub, f16di_json_type_name(it));
+                        "%s: expected [xx, yy, zz, xy] or an object {xx, yy, zz, xy, xz, yz}, "
+                        "got %s",
+                        sub, f16di_json_type_name(it));
         return F16D_E_PARSE;
     }
     if ((st = f16di_json_check_fields(it, INERTIA_KEYS, sub, err, err_len)) != F16D_OK)
@@ -50,11 +50,11 @@ static f16d_status payload_inertia(const cJSON *pl, const char *ctx, double dJ[6
     return F16D_OK;
 }
 
-f16d_status f16di_event_from_cjson(const cJSON *obj, const char *ctx_in, f16d_event *ev,
-                                  char *err, size_t err_len)
+f16d_status f16di_event_from_cjson(const cJSON *obj, const char *ctx_in, f16d_event *ev, char *err,
+                                   size_t err_len)
 {
-    static const char *const fields[] = {"trigger_time", "event_type", "payload", "label",
-                                         "comment", NULL};
+    static const char *const fields[] = {"trigger_time", "event_type", "payload",
+                                         "label",        "comment",    NULL};
     char ctx[F16D_ERRMSG_MAX], type[32];
     const cJSON *pl;
     f16d_status st;
@@ -63,11 +63,11 @@ f16d_status f16di_event_from_cjson(const cJSON *obj, const char *ctx_in, f16d_ev
     memset(ev, 0, sizeof *ev);
     if (!cJSON_IsObject(obj)) {
         f16di_json_errf(err, err_len, "%s: expected an event object, got %s", ctx_in,
-                       f16di_json_type_name(obj));
+                        f16di_json_type_name(obj));
         return F16D_E_PARSE;
     }
     if ((st = f16di_json_get_string(obj, "label", 0, ctx_in, ev->label, sizeof ev->label, err,
-                                   err_len)))
+                                    err_len)))
         return st;
     if (ev->label[0] != '\0')
         snprintf(ctx, sizeof ctx, "%s ('%s')", ctx_in, ev->label);
@@ -75,21 +75,21 @@ f16d_status f16di_event_from_cjson(const cJSON *obj, const char *ctx_in, f16d_ev
         snprintf(ctx, sizeof ctx, "%s", ctx_in);
     if ((st = f16di_json_check_fields(obj, fields, ctx, err, err_len)) ||
         (st = f16di_json_get_number(obj, "trigger_time", 1, ctx, &ev->trigger_time_s, err,
-                                   err_len)) ||
+                                    err_len)) ||
         (st = f16di_json_get_string(obj, "event_type", 1, ctx, type, sizeof type, err, err_len)))
         return st;
     if ((t = f16di_event_type_from_name(type)) < 0) {
         f16di_json_errf(err, err_len,
-                       "%s: unknown event_type '%s' (section_loss, control_failure, "
-                       "engine_failure, structural_change)",
-                       ctx, type);
+                        "%s: unknown event_type '%s' (section_loss, control_failure, "
+                        "engine_failure, structural_change)",
+                        ctx, type);
         return F16D_E_UNKNOWN_NAME;
     }
     ev->type = (f16d_event_type)t;
     pl = cJSON_GetObjectItemCaseSensitive(obj, "payload");
     if (!cJSON_IsObject(pl)) {
         f16di_json_errf(err, err_len, "%s: field 'payload': expected an object, got %s", ctx,
-                       f16di_json_type_name(pl));
+                        f16di_json_type_name(pl));
         return F16D_E_PARSE;
     }
     snprintf(ctx + strlen(ctx), sizeof ctx - strlen(ctx), ": payload");
@@ -98,32 +98,31 @@ f16d_status f16di_event_from_cjson(const cJSON *obj, const char *ctx_in, f16d_ev
         static const char *const pf[] = {"section", "loss_fraction", NULL};
         if ((st = f16di_json_check_fields(pl, pf, ctx, err, err_len)) ||
             (st = f16di_json_get_string(pl, "section", 1, ctx, ev->section_loss.section,
-                                       sizeof ev->section_loss.section, err, err_len)) ||
+                                        sizeof ev->section_loss.section, err, err_len)) ||
             (st = f16di_json_get_number(pl, "loss_fraction", 1, ctx,
-                                       &ev->section_loss.loss_fraction, err, err_len)))
+                                        &ev->section_loss.loss_fraction, err, err_len)))
             return st;
         break;
     }
     case F16D_EVENT_CONTROL_FAILURE: {
-        static const char *const pf[] = {"surface", "mode", "jam_position_rad", "efficiency",
-                                         NULL};
+        static const char *const pf[] = {"surface", "mode", "jam_position_rad", "efficiency", NULL};
         char mode[32];
         int m;
         ev->control_failure.efficiency = 1.0;
         if ((st = f16di_json_check_fields(pl, pf, ctx, err, err_len)) ||
             (st = f16di_json_get_string(pl, "surface", 1, ctx, ev->control_failure.surface,
-                                       sizeof ev->control_failure.surface, err, err_len)) ||
+                                        sizeof ev->control_failure.surface, err, err_len)) ||
             (st = f16di_json_get_string(pl, "mode", 1, ctx, mode, sizeof mode, err, err_len)) ||
             (st = f16di_json_get_number(pl, "jam_position_rad", 0, ctx,
-                                       &ev->control_failure.jam_position_rad, err, err_len)) ||
-            (st = f16di_json_get_number(pl, "efficiency", 0, ctx,
-                                       &ev->control_failure.efficiency, err, err_len)))
+                                        &ev->control_failure.jam_position_rad, err, err_len)) ||
+            (st = f16di_json_get_number(pl, "efficiency", 0, ctx, &ev->control_failure.efficiency,
+                                        err, err_len)))
             return st;
         if ((m = f16di_failure_mode_from_name(mode)) < 0) {
             f16di_json_errf(err, err_len,
-                           "%s: unknown mode '%s' (jam, efficiency_loss, lost, free_floating, "
-                           "healthy)",
-                           ctx, mode);
+                            "%s: unknown mode '%s' (jam, efficiency_loss, lost, free_floating, "
+                            "healthy)",
+                            ctx, mode);
             return F16D_E_UNKNOWN_NAME;
         }
         ev->control_failure.mode = (f16d_failure_mode)m;
@@ -132,10 +131,10 @@ f16d_status f16di_event_from_cjson(const cJSON *obj, const char *ctx_in, f16d_ev
     case F16D_EVENT_ENGINE_FAILURE: {
         static const char *const pf[] = {"thrust_factor", "hard_failure", NULL};
         if ((st = f16di_json_check_fields(pl, pf, ctx, err, err_len)) ||
-            (st = f16di_json_get_bool(pl, "hard_failure", 0, ctx,
-                                     &ev->engine_failure.hard_failure, err, err_len)) ||
-            (st = f16di_json_get_number(pl, "thrust_factor", !ev->engine_failure.hard_failure,
-                                       ctx, &ev->engine_failure.thrust_factor, err, err_len)))
+            (st = f16di_json_get_bool(pl, "hard_failure", 0, ctx, &ev->engine_failure.hard_failure,
+                                      err, err_len)) ||
+            (st = f16di_json_get_number(pl, "thrust_factor", !ev->engine_failure.hard_failure, ctx,
+                                        &ev->engine_failure.thrust_factor, err, err_len)))
             return st;
         break;
     }
@@ -143,11 +142,10 @@ f16d_status f16di_event_from_cjson(const cJSON *obj, const char *ctx_in, f16d_ev
         static const char *const pf[] = {"mass_delta_kg", "cg_shift_m", "inertia_delta", NULL};
         if ((st = f16di_json_check_fields(pl, pf, ctx, err, err_len)) ||
             (st = f16di_json_get_number(pl, "mass_delta_kg", 0, ctx,
-                                       &ev->structural_change.mass_delta_kg, err, err_len)) ||
+                                        &ev->structural_change.mass_delta_kg, err, err_len)) ||
             (st = f16di_json_get_vector(pl, "cg_shift_m", 0, ctx, ev->structural_change.cg_shift_m,
-                                       3, err, err_len)) ||
-            (st = payload_inertia(pl, ctx, ev->structural_change.inertia_delta_kgm2, err,
-                                  err_len)))
+                                        3, err, err_len)) ||
+            (st = payload_inertia(pl, ctx, ev->structural_change.inertia_delta_kgm2, err, err_len)))
             return st;
         break;
     }
@@ -175,7 +173,7 @@ cJSON *f16di_event_to_cjson(const f16d_event *ev)
                  cJSON_AddStringToObject(pl, "mode",
                                          f16d_failure_mode_name(ev->control_failure.mode)) &&
                  f16di_json_add_number(pl, "jam_position_rad",
-                                      ev->control_failure.jam_position_rad) &&
+                                       ev->control_failure.jam_position_rad) &&
                  f16di_json_add_number(pl, "efficiency", ev->control_failure.efficiency);
             break;
         case F16D_EVENT_ENGINE_FAILURE:
@@ -189,7 +187,7 @@ cJSON *f16di_event_to_cjson(const f16d_event *ev)
                  (j = cJSON_AddObjectToObject(pl, "inertia_delta")) != NULL;
             for (int k = 0; ok && k < 6; k++)
                 ok = f16di_json_add_number(j, INERTIA_KEYS[k],
-                                          ev->structural_change.inertia_delta_kgm2[k]) != NULL;
+                                           ev->structural_change.inertia_delta_kgm2[k]) != NULL;
             break;
         }
         }
@@ -241,7 +239,7 @@ F16D_API f16d_status f16d_damage_parse_profile(f16d_damage *damage, const char *
         }
         if (st != F16D_OK) {
             f16di_json_locate_message(damage->errmsg, sizeof damage->errmsg, src, json, len, root,
-                                     it);
+                                      it);
             break;
         }
         i++;

@@ -32,7 +32,10 @@ static uint64_t splitmix64(uint64_t *x)
     return z ^ (z >> 31);
 }
 
-static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+static uint64_t rotl(uint64_t x, int k)
+{
+    return (x << k) | (x >> (64 - k));
+}
 
 static uint64_t next_u64(f16di_rng *r) /* xoshiro256** */
 {
@@ -48,9 +51,15 @@ static uint64_t next_u64(f16di_rng *r) /* xoshiro256** */
     return result;
 }
 
-static double uniform(f16di_rng *r) { return (double)(next_u64(r) >> 11) * 0x1.0p-53; } /* [0,1) */
+static double uniform(f16di_rng *r)
+{
+    return (double)(next_u64(r) >> 11) * 0x1.0p-53;
+} /* [0,1) */
 
-static double in_range(f16di_rng *r, double lo, double hi) { return lo + uniform(r) * (hi - lo); }
+static double in_range(f16di_rng *r, double lo, double hi)
+{
+    return lo + uniform(r) * (hi - lo);
+}
 
 static size_t pick(f16di_rng *r, size_t n) /* [0, n) */
 {
@@ -87,7 +96,7 @@ static f16d_status plan_fail(char *err, size_t len, f16d_status st, const char *
 }
 
 f16d_status f16di_random_plan_make(const f16d_aircraft *ac, const f16d_random_spec *sp,
-                                  f16di_random_plan *plan, char *err, size_t err_len)
+                                   f16di_random_plan *plan, char *err, size_t err_len)
 {
     size_t i;
     int k;
@@ -163,8 +172,7 @@ f16d_status f16di_random_plan_make(const f16d_aircraft *ac, const f16d_random_sp
         }
     }
     if (plan->n_sections == 0)
-        return plan_fail(err, err_len, F16D_E_INVALID_ARG,
-                         "random profile: no section to damage");
+        return plan_fail(err, err_len, F16D_E_INVALID_ARG, "random profile: no section to damage");
     return F16D_OK;
 }
 
@@ -181,7 +189,7 @@ size_t f16di_random_event_count(const f16di_random_plan *plan, f16di_rng *r)
 }
 
 void f16di_random_events_draw(const f16d_aircraft *ac, const f16di_random_plan *plan, f16di_rng *r,
-                             f16d_event *ev, size_t n)
+                              f16d_event *ev, size_t n)
 {
     size_t i, j;
     memset(ev, 0, n * sizeof *ev);

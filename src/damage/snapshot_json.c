@@ -8,10 +8,10 @@
  *    "structural": {"mass_delta_kg", "cg_shift_m": [x, y, z],
  *                   "inertia_delta_kgm2": {xx, yy, zz, xy, xz, yz}}}
  * "physics" is informational: the variant is the handle's configuration
- * and restore does not change it. Scripted control logic cannot be serialised: it is left out of the
- * snapshot and kept (after the restored failures) on restore. Numbers are
- * printed so they read back to the same double. Restoring validates
- * everything first and leaves the state untouched on any error.
+ * and restore does not change it. Scripted control logic cannot be serialised: it is left out of
+ * the snapshot and kept (after the restored failures) on restore. Numbers are printed so they read
+ * back to the same double. Restoring validates everything first and leaves the state untouched on
+ * any error.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -38,9 +38,8 @@ F16D_API f16d_status f16d_damage_snapshot_json(const f16d_damage *damage, char *
         return F16D_E_NOMEM;
     ok = cJSON_AddStringToObject(root, "format", SNAPSHOT_FORMAT) &&
          f16di_json_add_number(root, "version", SNAPSHOT_VERSION) &&
-         cJSON_AddStringToObject(root, "physics",
-                                 damage->physics == F16D_PHYSICS_CONSISTENT ? "consistent"
-                                                                            : "seed") &&
+         cJSON_AddStringToObject(
+             root, "physics", damage->physics == F16D_PHYSICS_CONSISTENT ? "consistent" : "seed") &&
          (sl = cJSON_AddObjectToObject(root, "section_loss")) != NULL &&
          (cf = cJSON_AddArrayToObject(root, "control_failures")) != NULL &&
          (en = cJSON_AddObjectToObject(root, "engine")) != NULL &&
@@ -84,11 +83,11 @@ typedef struct parsed_state {
 } parsed_state;
 
 /* *where receives the node being read when parsing fails (for line:col). */
-static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *src,
-                               parsed_state *ps, const cJSON **where)
+static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *src, parsed_state *ps,
+                               const cJSON **where)
 {
-    static const char *const top[] = {"format", "version", "physics", "section_loss",
-                                      "control_failures", "engine", "structural", NULL};
+    static const char *const top[] = {"format",           "version", "physics",    "section_loss",
+                                      "control_failures", "engine",  "structural", NULL};
     char *err = d->errmsg, ctx[F16D_ERRMSG_MAX];
     const size_t el = sizeof d->errmsg;
     const cJSON *it, *o;
@@ -110,15 +109,15 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
         return st;
     if (*where && strcmp(buf, SNAPSHOT_FORMAT) != 0)
         return f16di_dmg_fail(d, F16D_E_PARSE, "%s: field 'format': '%s' is not '%s'", src, buf,
-                             SNAPSHOT_FORMAT);
+                              SNAPSHOT_FORMAT);
     *where = cJSON_GetObjectItemCaseSensitive(root, "version");
     double version = SNAPSHOT_VERSION;
     if ((st = f16di_json_get_number(root, "version", 0, src, &version, err, el)))
         return st;
     if (version != SNAPSHOT_VERSION)
         return f16di_dmg_fail(d, F16D_E_PARSE,
-                             "%s: field 'version': %g is not a version this library reads (%d)",
-                             src, version, SNAPSHOT_VERSION);
+                              "%s: field 'version': %g is not a version this library reads (%d)",
+                              src, version, SNAPSHOT_VERSION);
     *where = NULL;
     if ((st = f16di_json_get_string(root, "physics", 0, src, buf, sizeof buf, err, el)))
         return st;
@@ -133,8 +132,7 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
     /* section_loss: names must exist; missing sections are healthy. */
     o = cJSON_GetObjectItemCaseSensitive(root, "section_loss");
     if (o != NULL && !cJSON_IsObject(o))
-        return f16di_dmg_fail(d, F16D_E_PARSE, "%s: field 'section_loss': expected an object",
-                             src);
+        return f16di_dmg_fail(d, F16D_E_PARSE, "%s: field 'section_loss': expected an object", src);
     cJSON_ArrayForEach(it, o)
     {
         *where = it;
@@ -142,22 +140,23 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
         double f = -1.0;
         if (i < 0) {
             char hint[400];
-            return f16di_dmg_fail(d, F16D_E_UNKNOWN_NAME, "%s: section_loss: unknown section '%s' %s",
-                                 src, it->string != NULL ? it->string : "?",
-                                 f16di_section_hint(&d->ac, it->string, hint, sizeof hint));
+            return f16di_dmg_fail(d, F16D_E_UNKNOWN_NAME,
+                                  "%s: section_loss: unknown section '%s' %s", src,
+                                  it->string != NULL ? it->string : "?",
+                                  f16di_section_hint(&d->ac, it->string, hint, sizeof hint));
         }
         snprintf(ctx, sizeof ctx, "%s: section_loss", src);
         if ((st = f16di_json_get_number(o, it->string, 1, ctx, &f, err, el)))
             return st;
         if (!(f >= 0.0 && f <= 1.0))
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                 "%s: section_loss: '%s' = %g outside [0, 1]", src, it->string, f);
+                                  "%s: section_loss: '%s' = %g outside [0, 1]", src, it->string, f);
         ps->f[i] = f;
     }
     o = cJSON_GetObjectItemCaseSensitive(root, "control_failures");
     if (o != NULL && !cJSON_IsArray(o))
         return f16di_dmg_fail(d, F16D_E_PARSE, "%s: field 'control_failures': expected an array",
-                             src);
+                              src);
     k = 0;
     cJSON_ArrayForEach(it, o)
     {
@@ -187,7 +186,7 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
         for (j = 0; j < ps->n_ctl; j++)
             if (ps->ctl[j].surface == s)
                 return f16di_dmg_fail(d, F16D_E_INVALID_ARG, "%s: second failure on surface '%s'",
-                                     ctx, ev.control_failure.surface);
+                                      ctx, ev.control_failure.surface);
         ps->ctl[ps->n_ctl].surface = s;
         ps->ctl[ps->n_ctl].mode = ev.control_failure.mode;
         ps->ctl[ps->n_ctl].jam_position_rad = ev.control_failure.jam_position_rad;
@@ -201,13 +200,13 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
         if (!cJSON_IsObject(o))
             return f16di_dmg_fail(d, F16D_E_PARSE, "%s: expected an object", ctx);
         if ((st = f16di_json_get_number(o, "thrust_factor", 1, ctx, &ps->engine.thrust_factor, err,
-                                       el)) ||
-            (st = f16di_json_get_bool(o, "hard_failure", 1, ctx, &ps->engine.hard_failure, err,
-                                     el)))
+                                        el)) ||
+            (st =
+                 f16di_json_get_bool(o, "hard_failure", 1, ctx, &ps->engine.hard_failure, err, el)))
             return st;
         if (!(ps->engine.thrust_factor >= 0.0 && ps->engine.thrust_factor <= 1.0))
-            return f16di_dmg_fail(d, F16D_E_INVALID_ARG, "%s: thrust_factor %g outside [0, 1]",
-                                 ctx, ps->engine.thrust_factor);
+            return f16di_dmg_fail(d, F16D_E_INVALID_ARG, "%s: thrust_factor %g outside [0, 1]", ctx,
+                                  ps->engine.thrust_factor);
     }
     o = cJSON_GetObjectItemCaseSensitive(root, "structural");
     if (o != NULL) {
@@ -232,7 +231,7 @@ static f16d_status parse_state(f16d_damage *d, const cJSON *root, const char *sr
         }
         if (!(d->ac.base_mass_kg + ps->dm > 0.0))
             return f16di_dmg_fail(d, F16D_E_INVALID_ARG,
-                                 "%s: structural: mass_delta_kg %g leaves no mass", src, ps->dm);
+                                  "%s: structural: mass_delta_kg %g leaves no mass", src, ps->dm);
     }
     return F16D_OK;
 }
@@ -263,7 +262,7 @@ F16D_API f16d_status f16d_damage_restore_json(f16d_damage *damage, const char *j
     st = parse_state(damage, root, src, ps, &where);
     if (st != F16D_OK && where)
         f16di_json_locate_message(damage->errmsg, sizeof damage->errmsg, src, json, len, root,
-                                 where);
+                                  where);
     cJSON_Delete(root);
     if (st == F16D_OK) {
         /* the restored aircraft must be a physical one (physical.c) */
@@ -275,7 +274,7 @@ F16D_API f16d_status f16d_damage_restore_json(f16d_damage *damage, const char *j
         n_custom += damage->ctl[i].fn != NULL;
     if (st == F16D_OK) {
         p = f16di_dmg_grow(damage->ctl, &damage->cap_ctl, ps->n_ctl + n_custom + 1,
-                          sizeof *damage->ctl);
+                           sizeof *damage->ctl);
         if (p == NULL)
             st = f16di_dmg_fail(damage, F16D_E_NOMEM, "%s: out of memory", src);
         else

@@ -80,8 +80,10 @@ F16D_API f16d_status f16d_damage_set_physics(f16d_damage *damage, f16d_physics p
     if (damage == NULL)
         return F16D_E_INVALID_ARG;
     if (physics != F16D_PHYSICS_SEED && physics != F16D_PHYSICS_CONSISTENT)
-        return f16di_dmg_fail(damage, F16D_E_INVALID_ARG, "physics %d is not seed (0) or "
-                             "consistent (1)", (int)physics);
+        return f16di_dmg_fail(damage, F16D_E_INVALID_ARG,
+                              "physics %d is not seed (0) or "
+                              "consistent (1)",
+                              (int)physics);
     if (physics == damage->physics)
         return F16D_OK;
     damage->physics = physics;
@@ -111,8 +113,8 @@ F16D_API f16d_status f16d_damage_section_loss(const f16d_damage *damage, const c
     if (i < 0) {
         char hint[400];
         return f16di_dmg_fail_const(damage, F16D_E_UNKNOWN_NAME,
-                                   "section_loss: unknown section '%s' %s", section,
-                                   f16di_section_hint(&damage->ac, section, hint, sizeof hint));
+                                    "section_loss: unknown section '%s' %s", section,
+                                    f16di_section_hint(&damage->ac, section, hint, sizeof hint));
     }
     *f_out = damage->f[i];
     return F16D_OK;
@@ -139,7 +141,7 @@ F16D_API f16d_status f16d_damage_control_failure(const f16d_damage *damage, size
         return F16D_E_INVALID_ARG;
     if (i >= damage->n_ctl)
         return f16di_dmg_fail_const(damage, F16D_E_INVALID_ARG,
-                                   "control_failure: index %zu, there are %zu", i, damage->n_ctl);
+                                    "control_failure: index %zu, there are %zu", i, damage->n_ctl);
     e = &damage->ctl[i];
     memset(out, 0, sizeof *out);
     snprintf(out->surface, sizeof out->surface, "%s", f16d_surface_name(e->surface));
@@ -159,7 +161,7 @@ F16D_API f16d_status f16d_damage_observation(const f16d_damage *damage, double *
     need = damage->ac.n + 1;
     if (n < need)
         return f16di_dmg_fail_const(damage, F16D_E_INVALID_ARG,
-                                   "observation: buffer of %zu doubles, %zu needed", n, need);
+                                    "observation: buffer of %zu doubles, %zu needed", n, need);
     for (i = 0; i < damage->ac.n; i++)
         obs[i] = damage->f[i]; /* f_s in geometry order */
     /* The thrust factor the engine delivers (0 on a hard failure). */

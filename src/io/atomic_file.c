@@ -59,10 +59,10 @@ static const char incomplete_suffix[] = ".incomplete";
 
 typedef struct slot {
     volatile sig_atomic_t state;
-    int dirfd;                                      /* SLOT_GUARD: owned */
-    char name[NAME_BYTES];                          /* the temporary (TEMP) or final name (GUARD) */
+    int dirfd;             /* SLOT_GUARD: owned */
+    char name[NAME_BYTES]; /* the temporary (TEMP) or final name (GUARD) */
     char incomplete[NAME_BYTES + sizeof incomplete_suffix]; /* the final name + .incomplete */
-    char marker[NAME_BYTES];                        /* GUARD: written to `incomplete`, or "" */
+    char marker[NAME_BYTES]; /* GUARD: written to `incomplete`, or "" */
     size_t marker_len;
 } slot;
 
@@ -125,7 +125,7 @@ void f16di_atomic_emergency(void)
 /* Opens the directory of root/path (see atomic_file.h) and points *name at
  * the final component of path. Returns the descriptor, or -1 with err set. */
 static int open_parent_shown(const char *root, const char *path, const char **name, char *err,
-                              size_t err_len, const char *shown);
+                             size_t err_len, const char *shown);
 
 static int open_parent(const char *root, const char *path, const char **name, char *err,
                        size_t err_len)
@@ -141,7 +141,7 @@ static int open_parent(const char *root, const char *path, const char **name, ch
 }
 
 static int open_parent_shown(const char *root, const char *path, const char **name, char *err,
-                              size_t err_len, const char *shown)
+                             size_t err_len, const char *shown)
 {
     if (!path || !*path) {
         set_err(err, err_len, "(empty path)", "no file name given", 0);
@@ -210,8 +210,8 @@ static int open_parent_shown(const char *root, const char *path, const char **na
         int next = openat(fd, comp, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
         int e = errno;
         struct stat sb;
-        int is_link = next < 0 && fstatat(fd, comp, &sb, AT_SYMLINK_NOFOLLOW) == 0 &&
-                      S_ISLNK(sb.st_mode);
+        int is_link =
+            next < 0 && fstatat(fd, comp, &sb, AT_SYMLINK_NOFOLLOW) == 0 && S_ISLNK(sb.st_mode);
         close(fd);
         if (next < 0) {
             char what[NAME_BYTES + 96];

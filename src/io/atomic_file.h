@@ -35,13 +35,13 @@
 #include "f16damage.h"
 
 typedef struct f16d_atomic_file {
-    FILE *fp;          /* write through this stream; NULL when not open */
-    char *final_path;  /* the path as given (root/path), for messages; owned */
-    char *temp_path;   /* the temporary's path, for messages; owned */
-    int dirfd;         /* the destination directory (-1 when closed) */
-    char *name;        /* the final name in dirfd; owned */
-    char *temp_name;   /* the temporary's name in dirfd; owned */
-    int slot;          /* its entry in the emergency table, or -1 */
+    FILE *fp;         /* write through this stream; NULL when not open */
+    char *final_path; /* the path as given (root/path), for messages; owned */
+    char *temp_path;  /* the temporary's path, for messages; owned */
+    int dirfd;        /* the destination directory (-1 when closed) */
+    char *name;       /* the final name in dirfd; owned */
+    char *temp_name;  /* the temporary's name in dirfd; owned */
+    int slot;         /* its entry in the emergency table, or -1 */
 } f16d_atomic_file;
 
 /* Opens a temporary file beside `path` for writing. On failure `af` is left

@@ -60,8 +60,8 @@ int f16di_same_file(const char *a, const char *b)
     size_t la, lb;
     char *da = split_path(a, &na, &la), *db = split_path(b, &nb, &lb);
     int same = da != NULL && db != NULL && la == lb && memcmp(na, nb, la) == 0 &&
-               f16di_file_id_of(da, &ia) == 0 && f16di_file_id_of(db, &ib) == 0 && ia.dev == ib.dev &&
-               ia.ino == ib.ino;
+               f16di_file_id_of(da, &ia) == 0 && f16di_file_id_of(db, &ib) == 0 &&
+               ia.dev == ib.dev && ia.ino == ib.ino;
     if (da == NULL || db == NULL) /* no memory: compare the names as given */
         same = strcmp(a, b) == 0;
     free(da);
@@ -90,7 +90,7 @@ const char *f16di_file_kind(unsigned mode)
 }
 
 f16d_status f16di_read_regular_file(const char *path, size_t max_bytes, char **text_out,
-                                   size_t *len_out, char *err, size_t err_len)
+                                    size_t *len_out, char *err, size_t err_len)
 {
     if (path == NULL || text_out == NULL) {
         f16di_json_errf(err, err_len, "no file name given");
@@ -106,7 +106,7 @@ f16d_status f16di_read_regular_file(const char *path, size_t max_bytes, char **t
     if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
         int e = errno;
         f16di_json_errf(err, err_len, "%s: not a regular file (%s)", path,
-                       fstat(fd, &sb) == 0 ? f16di_file_kind((unsigned)sb.st_mode) : strerror(e));
+                        fstat(fd, &sb) == 0 ? f16di_file_kind((unsigned)sb.st_mode) : strerror(e));
         close(fd);
         return F16D_E_IO;
     }
@@ -118,7 +118,7 @@ f16d_status f16di_read_regular_file(const char *path, size_t max_bytes, char **t
                 free(buf);
                 close(fd);
                 f16di_json_errf(err, err_len, "%s: larger than the limit of %zu bytes", path,
-                               max_bytes);
+                                max_bytes);
                 return F16D_E_IO;
             }
             char *nb = realloc(buf, 2 * cap);

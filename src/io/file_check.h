@@ -35,6 +35,6 @@ const char *f16di_file_kind(unsigned mode);
  * buffer the caller frees. Anything else is refused before a byte is read
  * ("PATH: not a regular file (a FIFO)"), without blocking: F16D_E_IO. */
 f16d_status f16di_read_regular_file(const char *path, size_t max_bytes, char **text_out,
-                                   size_t *len_out, char *err, size_t err_len);
+                                    size_t *len_out, char *err, size_t err_len);
 
 #endif

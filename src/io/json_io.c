@@ -211,14 +211,14 @@ static f16d_status check_tail_and_keys(const char *text, size_t len, const char 
                                        size_t err_len)
 {
     size_t off = end && end >= text ? (size_t)(end - text) : len;
-    while (off < len && (text[off] == ' ' || text[off] == '\t' || text[off] == '\n' ||
-                         text[off] == '\r'))
+    while (off < len &&
+           (text[off] == ' ' || text[off] == '\t' || text[off] == '\n' || text[off] == '\r'))
         off++;
     if (off < len) {
         unsigned line, col;
         offset_position(text, off, &line, &col);
         f16di_json_errf(err, err_len, "%s:%u:%u: unexpected text after the JSON value", src, line,
-                       col);
+                        col);
         return F16D_E_PARSE;
     }
     int nomem = 0;
@@ -231,7 +231,7 @@ static f16d_status check_tail_and_keys(const char *text, size_t len, const char 
         unsigned line = 0, col = 0;
         if (f16di_json_position(text, len, root, dup, &line, &col))
             f16di_json_errf(err, err_len, "%s:%u:%u: duplicate key '%s'", src, line, col,
-                           dup->string);
+                            dup->string);
         else
             f16di_json_errf(err, err_len, "%s: duplicate key '%s'", src, dup->string);
         return F16D_E_PARSE;
@@ -240,7 +240,7 @@ static f16d_status check_tail_and_keys(const char *text, size_t len, const char 
 }
 
 f16d_status f16di_json_parse(const char *text, size_t len, const char *source, cJSON **out,
-                            char *err, size_t err_len)
+                             char *err, size_t err_len)
 {
     const char *end = NULL;
     cJSON *root;
@@ -252,7 +252,7 @@ f16d_status f16di_json_parse(const char *text, size_t len, const char *source, c
     }
     if (len > F16D_JSON_MAX_BYTES) {
         f16di_json_errf(err, err_len, "%s: larger than the limit of %zu bytes", src,
-                       (size_t)F16D_JSON_MAX_BYTES);
+                        (size_t)F16D_JSON_MAX_BYTES);
         return F16D_E_PARSE;
     }
     size_t bad_at;
@@ -263,8 +263,8 @@ f16d_status f16di_json_parse(const char *text, size_t len, const char *source, c
             f16di_json_errf(err, err_len, "%s:%u:%u: NUL byte in the JSON text", src, line, col);
         else
             f16di_json_errf(err, err_len,
-                           "%s:%u:%u: invalid UTF-8 (byte 0x%02x); JSON text must be UTF-8", src,
-                           line, col, (unsigned)(unsigned char)text[bad_at]);
+                            "%s:%u:%u: invalid UTF-8 (byte 0x%02x); JSON text must be UTF-8", src,
+                            line, col, (unsigned)(unsigned char)text[bad_at]);
         return F16D_E_PARSE;
     }
     root = cJSON_ParseWithLengthOpts(text, len, &end, 0);
@@ -296,18 +296,18 @@ f16d_status f16di_json_parse(const char *text, size_t len, const char *source, c
         near[k] = '\0';
         if (!looks_like_json(text, len)) /* never echo a file that is not JSON */
             f16di_json_errf(err, err_len,
-                           "%s:%u:%u: JSON syntax error: not a JSON document (it does not "
-                           "begin with '{' or '[')",
-                           src, line, col);
+                            "%s:%u:%u: JSON syntax error: not a JSON document (it does not "
+                            "begin with '{' or '[')",
+                            src, line, col);
         else if (nesting_at(text, off) >= CJSON_NESTING_LIMIT)
             f16di_json_errf(err, err_len, "%s:%u:%u: JSON nested deeper than %d levels", src, line,
-                           col, CJSON_NESTING_LIMIT);
+                            col, CJSON_NESTING_LIMIT);
         else if (k == 0)
-            f16di_json_errf(err, err_len, "%s:%u:%u: JSON syntax error at end of input", src,
-                           line, col);
+            f16di_json_errf(err, err_len, "%s:%u:%u: JSON syntax error at end of input", src, line,
+                            col);
         else
             f16di_json_errf(err, err_len, "%s:%u:%u: JSON syntax error near '%s'", src, line, col,
-                           near);
+                            near);
         return F16D_E_PARSE;
     }
     *out = root;
@@ -327,19 +327,19 @@ static f16d_status missing(const cJSON *item, const char *field, int required, c
 }
 
 f16d_status f16di_json_get_number(const cJSON *obj, const char *field, int required,
-                                 const char *ctx, double *out, char *err, size_t err_len)
+                                  const char *ctx, double *out, char *err, size_t err_len)
 {
     const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, field);
     if (it == NULL)
         return missing(it, field, required, ctx, err, err_len);
     if (!cJSON_IsNumber(it)) {
         f16di_json_errf(err, err_len, "%s: field '%s': expected a number, got %s", ctx, field,
-                       f16di_json_type_name(it));
+                        f16di_json_type_name(it));
         return F16D_E_PARSE;
     }
     if (!isfinite(it->valuedouble)) {
         f16di_json_errf(err, err_len, "%s: field '%s': %g is not a finite number", ctx, field,
-                       it->valuedouble);
+                        it->valuedouble);
         return F16D_E_PARSE;
     }
     *out = it->valuedouble;
@@ -347,8 +347,7 @@ f16d_status f16di_json_get_number(const cJSON *obj, const char *field, int requi
 }
 
 f16d_status f16di_json_get_string(const cJSON *obj, const char *field, int required,
-                                 const char *ctx, char *out, size_t cap, char *err,
-                                 size_t err_len)
+                                  const char *ctx, char *out, size_t cap, char *err, size_t err_len)
 {
     const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, field);
     size_t n;
@@ -356,21 +355,21 @@ f16d_status f16di_json_get_string(const cJSON *obj, const char *field, int requi
         return missing(it, field, required, ctx, err, err_len);
     if (!cJSON_IsString(it) || it->valuestring == NULL) {
         f16di_json_errf(err, err_len, "%s: field '%s': expected a string, got %s", ctx, field,
-                       f16di_json_type_name(it));
+                        f16di_json_type_name(it));
         return F16D_E_PARSE;
     }
     n = strlen(it->valuestring);
     if (n + 1 > cap) {
         f16di_json_errf(err, err_len, "%s: field '%s': string longer than %zu bytes", ctx, field,
-                       cap - 1);
+                        cap - 1);
         return F16D_E_PARSE;
     }
     memcpy(out, it->valuestring, n + 1);
     return F16D_OK;
 }
 
-f16d_status f16di_json_get_bool(const cJSON *obj, const char *field, int required,
-                               const char *ctx, int *out, char *err, size_t err_len)
+f16d_status f16di_json_get_bool(const cJSON *obj, const char *field, int required, const char *ctx,
+                                int *out, char *err, size_t err_len)
 {
     const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, field);
     if (it == NULL)
@@ -384,13 +383,12 @@ f16d_status f16di_json_get_bool(const cJSON *obj, const char *field, int require
         return F16D_OK;
     }
     f16di_json_errf(err, err_len, "%s: field '%s': expected true or false, got %s", ctx, field,
-                   f16di_json_type_name(it));
+                    f16di_json_type_name(it));
     return F16D_E_PARSE;
 }
 
 f16d_status f16di_json_get_vector(const cJSON *obj, const char *field, int required,
-                                 const char *ctx, double *out, size_t n, char *err,
-                                 size_t err_len)
+                                  const char *ctx, double *out, size_t n, char *err, size_t err_len)
 {
     const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, field);
     const cJSON *el;
@@ -400,14 +398,14 @@ f16d_status f16di_json_get_vector(const cJSON *obj, const char *field, int requi
         return missing(it, field, required, ctx, err, err_len);
     if (!cJSON_IsArray(it) || n > 16 || (size_t)cJSON_GetArraySize(it) != n) {
         f16di_json_errf(err, err_len, "%s: field '%s': expected an array of %zu numbers, got %s",
-                       ctx, field, n, f16di_json_type_name(it));
+                        ctx, field, n, f16di_json_type_name(it));
         return F16D_E_PARSE;
     }
     cJSON_ArrayForEach(el, it)
     {
         if (!cJSON_IsNumber(el) || !isfinite(el->valuedouble)) {
-            f16di_json_errf(err, err_len, "%s: field '%s': element %zu is not a finite number",
-                           ctx, field, i);
+            f16di_json_errf(err, err_len, "%s: field '%s': element %zu is not a finite number", ctx,
+                            field, i);
             return F16D_E_PARSE;
         }
         tmp[i++] = el->valuedouble;
@@ -416,8 +414,8 @@ f16d_status f16di_json_get_vector(const cJSON *obj, const char *field, int requi
     return F16D_OK;
 }
 
-f16d_status f16di_json_check_fields(const cJSON *obj, const char *const *allowed,
-                                   const char *ctx, char *err, size_t err_len)
+f16d_status f16di_json_check_fields(const cJSON *obj, const char *const *allowed, const char *ctx,
+                                    char *err, size_t err_len)
 {
     const cJSON *it;
     cJSON_ArrayForEach(it, obj)
@@ -432,7 +430,7 @@ f16d_status f16di_json_check_fields(const cJSON *obj, const char *const *allowed
         }
         if (!ok) {
             f16di_json_errf(err, err_len, "%s: unknown field '%s'", ctx,
-                           it->string != NULL ? it->string : "?");
+                            it->string != NULL ? it->string : "?");
             return F16D_E_PARSE;
         }
     }
@@ -503,8 +501,8 @@ typedef struct {
 
 static void walk_ws(json_walk *w)
 {
-    while (w->i < w->n && (w->t[w->i] == ' ' || w->t[w->i] == '\t' || w->t[w->i] == '\n' ||
-                           w->t[w->i] == '\r'))
+    while (w->i < w->n &&
+           (w->t[w->i] == ' ' || w->t[w->i] == '\t' || w->t[w->i] == '\n' || w->t[w->i] == '\r'))
         w->i++;
 }
 
@@ -555,7 +553,7 @@ static void walk_value(json_walk *w, const cJSON *item)
 }
 
 int f16di_json_position(const char *text, size_t len, const cJSON *root, const cJSON *node,
-                       unsigned *line, unsigned *col)
+                        unsigned *line, unsigned *col)
 {
     if (!text || !root || !node)
         return 0;
@@ -578,7 +576,7 @@ int f16di_json_position(const char *text, size_t len, const cJSON *root, const c
 }
 
 void f16di_json_locate_message(char *msg, size_t cap, const char *source, const char *text,
-                              size_t len, const cJSON *root, const cJSON *node)
+                               size_t len, const cJSON *root, const cJSON *node)
 {
     unsigned line, col;
     size_t ls = source ? strlen(source) : 0;

@@ -29,7 +29,7 @@
  * (with '{' or '['), so a file that is not JSON (/etc/passwd) is never
  * echoed. */
 f16d_status f16di_json_parse(const char *text, size_t len, const char *source, cJSON **out,
-                            char *err, size_t err_len);
+                             char *err, size_t err_len);
 
 /* Writes text to path atomically, relative to root and following no link
  * below it when root is not NULL (atomic_file.h); F16D_E_IO naming the
@@ -41,31 +41,31 @@ f16d_status f16di_json_write_file(const char *root, const char *path, const char
  * "geom.json: section 'left_tip'"). With required == 0 a missing field
  * leaves *out untouched and returns F16D_OK. Numbers must be finite. */
 f16d_status f16di_json_get_number(const cJSON *obj, const char *field, int required,
-                                 const char *ctx, double *out, char *err, size_t err_len);
+                                  const char *ctx, double *out, char *err, size_t err_len);
 /* Copies a string of at most cap-1 bytes (longer is an error). */
 f16d_status f16di_json_get_string(const cJSON *obj, const char *field, int required,
-                                 const char *ctx, char *out, size_t cap, char *err,
-                                 size_t err_len);
+                                  const char *ctx, char *out, size_t cap, char *err,
+                                  size_t err_len);
 /* A boolean (true/false, or the numbers 0 and 1). */
-f16d_status f16di_json_get_bool(const cJSON *obj, const char *field, int required,
-                               const char *ctx, int *out, char *err, size_t err_len);
+f16d_status f16di_json_get_bool(const cJSON *obj, const char *field, int required, const char *ctx,
+                                int *out, char *err, size_t err_len);
 /* An array of exactly n finite numbers. */
 f16d_status f16di_json_get_vector(const cJSON *obj, const char *field, int required,
-                                 const char *ctx, double *out, size_t n, char *err,
-                                 size_t err_len);
+                                  const char *ctx, double *out, size_t n, char *err,
+                                  size_t err_len);
 /* Rejects members of obj not named in allowed (NULL-terminated), so a
  * misspelt field is reported rather than ignored. */
-f16d_status f16di_json_check_fields(const cJSON *obj, const char *const *allowed,
-                                   const char *ctx, char *err, size_t err_len);
+f16d_status f16di_json_check_fields(const cJSON *obj, const char *const *allowed, const char *ctx,
+                                    char *err, size_t err_len);
 
 /* Line and column (1-based) in text of node, a node of the tree parsed
  * from text with root; 0 when not found. Walks the text: use on errors. */
 int f16di_json_position(const char *text, size_t len, const cJSON *root, const cJSON *node,
-                       unsigned *line, unsigned *col);
+                        unsigned *line, unsigned *col);
 /* Rewrites a message "source: ..." as "source:line:col: ..." with the
  * position of node; leaves other messages alone. */
 void f16di_json_locate_message(char *msg, size_t cap, const char *source, const char *text,
-                              size_t len, const cJSON *root, const cJSON *node);
+                               size_t len, const cJSON *root, const cJSON *node);
 
 /* A short description of a JSON value's type for messages ("string"...). */
 const char *f16di_json_type_name(const cJSON *item);

@@ -87,7 +87,7 @@ static int by_node(const void *a, const void *b)
 }
 
 f16d_status f16di_json_ints_index(f16d_json_ints *ix, const char *text, size_t len,
-                                 const cJSON *root, char *err, size_t err_len)
+                                  const cJSON *root, char *err, size_t err_len)
 {
     token_list l = {NULL, 0, 0};
     memset(ix, 0, sizeof *ix);
@@ -140,8 +140,8 @@ void f16di_json_ints_free(f16d_json_ints *ix)
 
 /* ------------------------------------------------------------- reading */
 f16d_status f16di_json_get_uint(const f16d_json_ints *ix, const cJSON *obj, const char *field,
-                               uint64_t min, uint64_t max, const char *ctx, uint64_t *out,
-                               char *err, size_t err_len)
+                                uint64_t min, uint64_t max, const char *ctx, uint64_t *out,
+                                char *err, size_t err_len)
 {
     const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, field);
     const char *digits = NULL;
@@ -165,24 +165,24 @@ f16d_status f16di_json_get_uint(const f16d_json_ints *ix, const cJSON *obj, cons
         n = t->length;
     } else {
         f16di_json_errf(err, err_len,
-                       "%s: field '%s': expected an integer (a JSON integer or a string of "
-                       "decimal digits), got %s",
-                       ctx, field, f16di_json_type_name(it));
+                        "%s: field '%s': expected an integer (a JSON integer or a string of "
+                        "decimal digits), got %s",
+                        ctx, field, f16di_json_type_name(it));
         return F16D_E_PARSE;
     }
     uint64_t v = 0;
     int shown = n > 40 ? 40 : (int)n;
     if (f16di_parse_uint64(digits, n, &v) != 0) {
         f16di_json_errf(err, err_len,
-                       "%s: field '%s': expected a whole number %" PRIu64 "..%" PRIu64
-                       " written with every digit, got %s%.*s%s%s",
-                       ctx, field, min, max, cJSON_IsString(it) ? "\"" : "", shown, digits,
-                       (size_t)shown < n ? "..." : "", cJSON_IsString(it) ? "\"" : "");
+                        "%s: field '%s': expected a whole number %" PRIu64 "..%" PRIu64
+                        " written with every digit, got %s%.*s%s%s",
+                        ctx, field, min, max, cJSON_IsString(it) ? "\"" : "", shown, digits,
+                        (size_t)shown < n ? "..." : "", cJSON_IsString(it) ? "\"" : "");
         return F16D_E_PARSE;
     }
     if (v < min || v > max) {
         f16di_json_errf(err, err_len, "%s: field '%s': %" PRIu64 " outside %" PRIu64 "..%" PRIu64,
-                       ctx, field, v, min, max);
+                        ctx, field, v, min, max);
         return F16D_E_PARSE;
     }
     *out = v;

@@ -42,7 +42,7 @@ typedef struct f16d_json_ints {
  * text, by cJSON). F16D_E_NOMEM, or F16D_E_PARSE when the tree and the text
  * disagree. The text must outlive the index. */
 f16d_status f16di_json_ints_index(f16d_json_ints *ix, const char *text, size_t len,
-                                 const cJSON *root, char *err, size_t err_len);
+                                  const cJSON *root, char *err, size_t err_len);
 void f16di_json_ints_free(f16d_json_ints *ix);
 
 /* Reads obj.field, required, as an integer in [min, max]: an integer token
@@ -50,8 +50,8 @@ void f16di_json_ints_free(f16d_json_ints *ix);
  * messages ("r.json: cases[3]"); a message quotes the value as written.
  * F16D_E_PARSE on failure, *out untouched. */
 f16d_status f16di_json_get_uint(const f16d_json_ints *ix, const cJSON *obj, const char *field,
-                               uint64_t min, uint64_t max, const char *ctx, uint64_t *out,
-                               char *err, size_t err_len);
+                                uint64_t min, uint64_t max, const char *ctx, uint64_t *out,
+                                char *err, size_t err_len);
 
 /* Parses a whole string of decimal digits (no sign, no blanks) into *out;
  * 0 on success, -1 when it is not one or exceeds 2^64 - 1. */

@@ -31,11 +31,21 @@ void f16di_xml_escape(FILE *fp, const char *s)
         return;
     for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
         switch (*p) {
-        case '<': fputs("&lt;", fp); break;
-        case '>': fputs("&gt;", fp); break;
-        case '&': fputs("&amp;", fp); break;
-        case '"': fputs("&quot;", fp); break;
-        case '\'': fputs("&apos;", fp); break;
+        case '<':
+            fputs("&lt;", fp);
+            break;
+        case '>':
+            fputs("&gt;", fp);
+            break;
+        case '&':
+            fputs("&amp;", fp);
+            break;
+        case '"':
+            fputs("&quot;", fp);
+            break;
+        case '\'':
+            fputs("&apos;", fp);
+            break;
         default:
             if (*p >= 0x20 || *p == '\t' || *p == '\n')
                 fputc(*p, fp);
@@ -76,8 +86,7 @@ static double px_y(const frame *f, double v)
 
 /* Emits the points of one series: per pixel column the first, min, max and
  * last finite values in time order (so the shape and the spikes survive). */
-static void emit_points(FILE *fp, const f16d_svg_plot *pl, const f16d_svg_series *s,
-                        const frame *f)
+static void emit_points(FILE *fp, const f16d_svg_plot *pl, const f16d_svg_series *s, const frame *f)
 {
     size_t cols = (size_t)f->w;
     if (cols < 1)
@@ -177,23 +186,26 @@ static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame 
     fputs("<g class=\"panel\" data-panel=\"", fp);
     f16di_xml_escape(fp, pl->panels[p]);
     fputs("\">\n", fp);
-    fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#fff\" "
-                "stroke=\"#999\"/>\n", f->x0, f->y0, f->w, f->h);
+    fprintf(fp,
+            "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#fff\" "
+            "stroke=\"#999\"/>\n",
+            f->x0, f->y0, f->w, f->h);
     fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" class=\"ptitle\">", f->x0 + 4, f->y0 - 5);
     f16di_xml_escape(fp, pl->panels[p]);
     fputs("</text>\n", fp);
     double step = f16di_svg_nice_step(f->v1 - f->v0);
     for (double v = ceil(f->v0 / step) * step; v <= f->v1; v += step) {
         double y = px_y(f, v);
-        fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" class=\"grid\"/>"
-                    "<text x=\"%.1f\" y=\"%.1f\" class=\"ytick\">%g</text>\n",
+        fprintf(fp,
+                "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" class=\"grid\"/>"
+                "<text x=\"%.1f\" y=\"%.1f\" class=\"ytick\">%g</text>\n",
                 f->x0, y, f->x0 + f->w, y, f->x0 - 4, y + 4, fabs(v) < step * 1e-9 ? 0.0 : v);
     }
     double tstep = f16di_svg_nice_step(f->t1 - f->t0);
     for (double t = ceil(f->t0 / tstep) * tstep; t <= f->t1 + 1e-12; t += tstep) {
         double x = px_x(f, t);
-        fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" class=\"grid\"/>\n",
-                x, f->y0, x, f->y0 + f->h);
+        fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" class=\"grid\"/>\n", x,
+                f->y0, x, f->y0 + f->h);
         if (last)
             fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" class=\"xtick\">%g</text>\n", x,
                     f->y0 + f->h + 14, t);
@@ -212,8 +224,9 @@ static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame 
         fputs("\"/>\n", fp);
         double ly = f->y0 + 14 + 15.0 * (double)legend;
         if (s->dashed) /* the legend shows the dash */
-            fprintf(fp, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
-                        "stroke-width=\"1.3\" stroke-dasharray=\"6,3\"/>\n",
+            fprintf(fp,
+                    "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
+                    "stroke-width=\"1.3\" stroke-dasharray=\"6,3\"/>\n",
                     f->x0 + f->w + 10, ly - 4, f->x0 + f->w + 28, ly - 4, color);
         fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" fill=\"%s\" class=\"legend\">",
                 f->x0 + f->w + (s->dashed ? 32 : 10), ly, color);
@@ -227,8 +240,9 @@ static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame 
             continue;
         double x = px_x(f, t);
         unsigned kind = (unsigned)pl->markers[m].kind < 3u ? (unsigned)pl->markers[m].kind : 0u;
-        fprintf(fp, "<line class=\"%s\" data-time-s=\"%g\" x1=\"%.1f\" y1=\"%.1f\" "
-                    "x2=\"%.1f\" y2=\"%.1f\"><title>",
+        fprintf(fp,
+                "<line class=\"%s\" data-time-s=\"%g\" x1=\"%.1f\" y1=\"%.1f\" "
+                "x2=\"%.1f\" y2=\"%.1f\"><title>",
                 marker_class[kind], t, x, f->y0, x, f->y0 + f->h);
         fprintf(fp, "%zu: t = %g s", tag[m], t);
         if (pl->markers[m].label && *pl->markers[m].label) {
@@ -273,16 +287,16 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
     double width = pl->width_px > 0 ? pl->width_px : 960;
     double ph = pl->panel_height_px > 0 ? pl->panel_height_px : 150;
     double legend_h = (double)n_tags * LEGEND_LINE + (pl->note ? LEGEND_LINE : 0.0);
-    double height =
-        MARGIN_TOP + (double)pl->n_panels * (ph + PANEL_GAP) + MARGIN_BOTTOM + legend_h;
+    double height = MARGIN_TOP + (double)pl->n_panels * (ph + PANEL_GAP) + MARGIN_BOTTOM + legend_h;
     double t0 = pl->n ? value_at(pl->t, pl->t_stride, 0) : 0.0;
     double t1 = pl->n ? value_at(pl->t, pl->t_stride, pl->n - 1) : 1.0;
     if (!(t1 > t0))
         t1 = t0 + 1.0;
 
-    fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-                "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"11\">\n",
+    fprintf(fp,
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+            "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"11\">\n",
             width, height, width, height);
     fputs("<style>.grid{stroke:#e4e4e4;stroke-width:1}.ytick{text-anchor:end;fill:#555}"
           ".xtick{text-anchor:middle;fill:#555}.ptitle{font-weight:bold;fill:#333}"
@@ -290,7 +304,8 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
           "line.envelope{stroke:#e67e00;stroke-dasharray:1,3;stroke-width:1.5}"
           "line.ground{stroke:#8b0000;stroke-width:2}"
           ".tag{font-size:10px;font-weight:bold}text.envelope{fill:#e67e00}"
-          "text.ground{fill:#8b0000}</style>\n", fp);
+          "text.ground{fill:#8b0000}</style>\n",
+          fp);
     fputs("<title>", fp);
     f16di_xml_escape(fp, pl->title ? pl->title : "f16damage time history");
     fputs("</title>\n<rect width=\"100%\" height=\"100%\" fill=\"#fafafa\"/>\n", fp);
@@ -298,8 +313,14 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
     f16di_xml_escape(fp, pl->title ? pl->title : "f16damage time history");
     fputs("</text>\n", fp);
     for (size_t p = 0; p < pl->n_panels; p++) {
-        frame f = {MARGIN_LEFT, MARGIN_TOP + (double)p * (ph + PANEL_GAP) + 8.0,
-                   width - MARGIN_LEFT - MARGIN_RIGHT, ph - 8.0, t0, t1, 0, 0};
+        frame f = {MARGIN_LEFT,
+                   MARGIN_TOP + (double)p * (ph + PANEL_GAP) + 8.0,
+                   width - MARGIN_LEFT - MARGIN_RIGHT,
+                   ph - 8.0,
+                   t0,
+                   t1,
+                   0,
+                   0};
         panel_range(pl, p, &f.v0, &f.v1);
         emit_panel(fp, pl, p, &f, p + 1 == pl->n_panels, tag);
     }
@@ -312,8 +333,9 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
         if (k > 0 && tag[i] == tag[order[k - 1]])
             continue;
         unsigned kind = (unsigned)pl->markers[i].kind < 3u ? (unsigned)pl->markers[i].kind : 0u;
-        fprintf(fp, "<text class=\"marker-label %s\" data-tag=\"%zu\" x=\"%.1f\" y=\"%.1f\">"
-                    "%zu  t = %g s: ",
+        fprintf(fp,
+                "<text class=\"marker-label %s\" data-tag=\"%zu\" x=\"%.1f\" y=\"%.1f\">"
+                "%zu  t = %g s: ",
                 marker_class[kind], tag[i], MARGIN_LEFT, axis_y + LEGEND_LINE * (double)++line,
                 tag[i], pl->markers[i].t_s);
         for (size_t j = k; j < pl->n_markers && tag[order[j]] == tag[i]; j++) {
@@ -339,8 +361,7 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
     return F16D_OK;
 }
 
-f16d_status f16di_svg_write(const char *path, const f16d_svg_plot *plot, char *err,
-                           size_t err_len)
+f16d_status f16di_svg_write(const char *path, const f16d_svg_plot *plot, char *err, size_t err_len)
 {
     f16d_atomic_file af;
     f16d_status st = f16di_atomic_open(&af, path, err, err_len);

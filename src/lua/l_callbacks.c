@@ -86,8 +86,8 @@ static void part_release(lua_State *L, l_sim *s, void *data)
 static size_t part_bytes(const void *data)
 {
     const callbacks_part *p = (const callbacks_part *)data;
-    return sizeof *p + p->cap_triggers * sizeof *p->triggers +
-           p->cap_logics * sizeof *p->logics + p->n_logics * sizeof(logic);
+    return sizeof *p + p->cap_triggers * sizeof *p->triggers + p->cap_logics * sizeof *p->logics +
+           p->n_logics * sizeof(logic);
 }
 
 static void refresh_events(lua_State *L, l_sim *s, void *data);
@@ -220,14 +220,15 @@ static void dispatch_events(lua_State *L, l_sim *s, void *data)
         f16di_lua_sim_push(L, s);
         f16di_lua_view_push(L, -1);
         lua_replace(L, -2); /* the view where the sim was */
-        s->busy++; /* on_event may not close or step the sim whose event fired */
+        s->busy++;          /* on_event may not close or step the sim whose event fired */
         int rc = lua_pcall(L, 2, 0, 0);
         s->busy--;
         if (rc != LUA_OK) { /* raised again, saying whose error it is */
             if (!s->busy)
                 s->refused_set = 0; /* a refusal in on_event is this error */
-            luaL_error(L, "on_event: %s", lua_isstring(L, -1) ? lua_tostring(L, -1)
-                                                             : "(error object is not a string)");
+            luaL_error(L, "on_event: %s",
+                       lua_isstring(L, -1) ? lua_tostring(L, -1)
+                                           : "(error object is not a string)");
         }
         n = f16d_damage_log_count(s->damage); /* it may have fired more */
     }

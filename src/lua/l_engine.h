@@ -21,7 +21,7 @@
  * that can run; past the grace period it calls the host's hard stop. */
 #define L_WD_TICK_S 0.05
 typedef struct l_watchdog {
-    int slot;                  /* in the handler's table (with its timer), or -1: none */
+    int slot;                      /* in the handler's table (with its timer), or -1: none */
     volatile sig_atomic_t active;  /* inside a top-level call */
     volatile sig_atomic_t ticks;   /* ticks of this call */
     volatile sig_atomic_t tripped; /* a limit or an interrupt: the hook is armed */
@@ -35,10 +35,10 @@ typedef struct l_result {
 
 typedef enum l_limit {
     L_LIMIT_NONE = 0,
-    L_LIMIT_INTERRUPT,    /* f16d_lua_interrupt (Ctrl-C, SIGTERM) */
-    L_LIMIT_MEMORY,       /* the memory limit: the Lua heap and the C memory charged */
-    L_LIMIT_CPU,          /* the CPU-time watchdog */
-    L_LIMIT_INSTRUCTIONS  /* the opt-in instruction budget */
+    L_LIMIT_INTERRUPT,   /* f16d_lua_interrupt (Ctrl-C, SIGTERM) */
+    L_LIMIT_MEMORY,      /* the memory limit: the Lua heap and the C memory charged */
+    L_LIMIT_CPU,         /* the CPU-time watchdog */
+    L_LIMIT_INSTRUCTIONS /* the opt-in instruction budget */
 } l_limit;
 
 struct f16d_lua {
@@ -51,9 +51,9 @@ struct f16d_lua {
     int budget_exceeded;
     volatile sig_atomic_t cpu_exceeded;
     volatile sig_atomic_t interrupted;
-    double t_reached;       /* sim time after the last step of this call (NaN: none) */
+    double t_reached;             /* sim time after the last step of this call (NaN: none) */
     volatile double sim_credit_s; /* simulated seconds stepped in this call (ctx->sim_credit_s) */
-    l_limit failure;        /* the limit the last failed call hit */
+    l_limit failure;              /* the limit the last failed call hit */
     l_watchdog wd;
     /* the threads that can run now besides the main and callback threads:
      * the coroutines being resumed or closed (the sandbox's wrappers) */

@@ -64,15 +64,15 @@ static double opt_num_field(lua_State *L, const char *what, int t, const char *k
             wrong_type(L, what, k, "number", -1);
         v = lua_tonumber(L, -1);
         if (!isfinite(v))
-            f16di_lua_input_error(L, 1, "%s: field '%s': finite number expected, got %f", what,
-                                  k, v);
+            f16di_lua_input_error(L, 1, "%s: field '%s': finite number expected, got %f", what, k,
+                                  v);
     }
     lua_pop(L, 1);
     return v;
 }
 
-static void opt_str_field(lua_State *L, const char *what, int t, const char *k, char *buf,
-                          size_t n, int required)
+static void opt_str_field(lua_State *L, const char *what, int t, const char *k, char *buf, size_t n,
+                          int required)
 {
     int ty = lua_getfield(L, t, k);
     if (ty == LUA_TNIL) {
@@ -97,12 +97,11 @@ static void opt_vec_field(lua_State *L, const char *what, int t, const char *k, 
     int ty = lua_getfield(L, t, k);
     if (ty != LUA_TNIL) {
         if (ty != LUA_TTABLE)
-            f16di_lua_input_error(L, 1, "%s: field '%s': table of %d numbers expected", what, k,
-                                  n);
+            f16di_lua_input_error(L, 1, "%s: field '%s': table of %d numbers expected", what, k, n);
         for (int i = 0; i < n; i++) {
             if (lua_rawgeti(L, -1, i + 1) != LUA_TNUMBER)
-                f16di_lua_input_error(L, 1, "%s: field '%s'[%d]: number expected, got %s", what,
-                                      k, i + 1, luaL_typename(L, -1));
+                f16di_lua_input_error(L, 1, "%s: field '%s'[%d]: number expected, got %s", what, k,
+                                      i + 1, luaL_typename(L, -1));
             v[i] = lua_tonumber(L, -1);
             lua_pop(L, 1);
         }
@@ -203,8 +202,10 @@ void f16di_lua_event_check(lua_State *L, int idx, f16d_event *ev)
         int h = lua_getfield(L, t, "hard");
         int hf = lua_getfield(L, t, "hard_failure");
         if (h != LUA_TNIL && hf != LUA_TNIL)
-            f16di_lua_input_error(L, 1, "%s: fields 'hard' and 'hard_failure' are the same; "
-                                  "give one", what);
+            f16di_lua_input_error(L, 1,
+                                  "%s: fields 'hard' and 'hard_failure' are the same; "
+                                  "give one",
+                                  what);
         int at = hf != LUA_TNIL ? -1 : -2;
         if (!lua_isnil(L, at) && !lua_isboolean(L, at))
             wrong_type(L, what, hf != LUA_TNIL ? "hard_failure" : "hard", "boolean", at);
@@ -565,8 +566,8 @@ static int m_save_profile(lua_State *L)
 {
     l_sim *s = f16di_lua_sim_check(L, 1);
     const char *root = NULL;
-    const char *path = f16di_lua_output_path(L, f16di_lua_check_path(L, 2, "save_profile"),
-                                             "save_profile", &root);
+    const char *path =
+        f16di_lua_output_path(L, f16di_lua_check_path(L, 2, "save_profile"), "save_profile", &root);
     if (f16d_damage_save_profile_in(s->damage, root, path) != F16D_OK)
         return luaL_error(L, "%s", f16d_damage_errmsg(s->damage));
     return 0;

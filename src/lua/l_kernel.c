@@ -473,8 +473,8 @@ void f16di_lua_check_keys_at(lua_State *L, int t, const char *what, const char *
             if (k)
                 f16di_lua_input_error(L, level, "%s: unknown %s '%s' %s", what, noun, k, hint);
             else
-                f16di_lua_input_error(L, level, "%s: %ss must be named (got a %s key) %s", what, noun,
-                                      luaL_typename(L, -3), hint);
+                f16di_lua_input_error(L, level, "%s: %ss must be named (got a %s key) %s", what,
+                                      noun, luaL_typename(L, -3), hint);
         }
         lua_pop(L, 1);
     }
@@ -639,9 +639,9 @@ const char *f16di_lua_input_path(lua_State *L, const char *path, const char *wha
     }
     if (!absolute && c->outdir) { /* one base with save_profile: say where it was looked for */
         const char *in_script =
-            c->script_dir ? lua_pushfstring(L, ", nor in the scenario's folder (%s/%s)",
-                                            c->script_dir, path)
-                          : "";
+            c->script_dir
+                ? lua_pushfstring(L, ", nor in the scenario's folder (%s/%s)", c->script_dir, path)
+                : "";
         f16di_lua_input_error(L, 1,
                               "%s: '%s' is neither in the output folder (%s/%s)%s, nor in the "
                               "working directory",
@@ -650,4 +650,3 @@ const char *f16di_lua_input_path(lua_State *L, const char *path, const char *wha
     lua_pushstring(L, path); /* found nowhere: the loader says it is missing */
     return lua_tostring(L, -1);
 }
-

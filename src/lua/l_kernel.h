@@ -68,8 +68,8 @@ typedef struct l_ctx {
     int reference_depth;        /* > 0: sims made now are the healthy reference (inert) */
     const volatile sig_atomic_t *interrupted; /* the engine's flag, or NULL (stock lua) */
     double *progress_t;                       /* the engine's "sim time reached", or NULL */
-    volatile double *sim_credit_s;            /* simulated seconds stepped (CPU watchdog), or NULL */
-    f16d_warning_callback warn_fn;            /* where every sim's envelope warnings go, or NULL */
+    volatile double *sim_credit_s; /* simulated seconds stepped (CPU watchdog), or NULL */
+    f16d_warning_callback warn_fn; /* where every sim's envelope warnings go, or NULL */
     void *warn_user;
     /* C memory a script causes (events, profiles, sims, recorders), charged
      * against the engine's memory limit: delta bytes; returns 0, or -1 when
@@ -77,8 +77,8 @@ typedef struct l_ctx {
      * NULL: nothing is counted (a stock lua). */
     int (*charge)(void *user, long long delta_bytes);
     void *charge_user;
-    lua_State *cb_L;   /* the thread engine-side callbacks run on (L_CTX_CB_THREAD) */
-    char *script_dir;  /* the loaded scenario's folder (owned), or NULL */
+    lua_State *cb_L;  /* the thread engine-side callbacks run on (L_CTX_CB_THREAD) */
+    char *script_dir; /* the loaded scenario's folder (owned), or NULL */
 } l_ctx;
 
 /* The context's user values: the Lua-side state it keeps. */
@@ -136,10 +136,10 @@ struct l_sim {
     f16d_sim *sim;       /* NULL for a host damage handle or once closed */
     f16d_damage *damage; /* the sim's, or the host's (not owned) */
     int closed;
-    l_ctx *ctx;       /* the engine context (outlives every handle) */
-    unsigned busy;    /* in use (f16di_lua_sim_hold): close, step, run, trim... refused */
-    unsigned stepping; /* inside the core's step (or a host's update): on_event waits */
-    uint64_t touched; /* bumped by every change made from Lua or a callback */
+    l_ctx *ctx;         /* the engine context (outlives every handle) */
+    unsigned busy;      /* in use (f16di_lua_sim_hold): close, step, run, trim... refused */
+    unsigned stepping;  /* inside the core's step (or a host's update): on_event waits */
+    uint64_t touched;   /* bumped by every change made from Lua or a callback */
     size_t charged;     /* bytes of C memory it holds, as last counted (ctx->charge) */
     size_t charge_base; /* of which not charged: a host's damage handle as it was bound */
     /* a refusal raised while in use (f16di_lua_sim_check_idle), kept so that

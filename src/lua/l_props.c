@@ -270,9 +270,9 @@ void f16di_lua_prop_set(lua_State *L, l_sim *s, int id, double v)
     /* a damage property fires the event now, and on_event with it: the
      * sim is in use meanwhile (its callback cannot close it under us) */
     s->busy++;
-    f16d_status st = s->sim ? f16d_sim_property_set(s->sim, (f16d_property_id)id, v)
-                            : f16d_damage_property_set(s->damage, (f16d_property_id)id, v,
-                                                       s->host_time_s);
+    f16d_status st =
+        s->sim ? f16d_sim_property_set(s->sim, (f16d_property_id)id, v)
+               : f16d_damage_property_set(s->damage, (f16d_property_id)id, v, s->host_time_s);
     s->busy--;
     if (s->sim) {
         f16di_lua_raise(L, s, st, "set", 1);

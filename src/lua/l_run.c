@@ -36,7 +36,8 @@
 static int step_engine(lua_State *L, l_sim *s, uint64_t k)
 {
     if (!f16d_sim_has_initial_condition(s->sim))
-        f16di_lua_input_error(L, 1, "step: the sim has no initial condition: call "
+        f16di_lua_input_error(L, 1,
+                              "step: the sim has no initial condition: call "
                               "sim:trim{altitude_m =, airspeed_mps =} or sim:set_state{"
                               "airspeed_mps =, altitude_m =, ...} first (a new sim has no "
                               "default flight condition)");
@@ -101,8 +102,10 @@ static int m_step(lua_State *L)
     if (f16di_lua_callbacks_active(s))
         f16di_lua_sim_hold(L, 1, s);
     if (f16di_lua_advance(L, 1, s, (uint64_t)n))
-        return luaL_error(L, "step: %s; the sim stops at the ground (ground = \"continue\" "
-                          "flies on)", f16d_sim_errmsg(s->sim));
+        return luaL_error(L,
+                          "step: %s; the sim stops at the ground (ground = \"continue\" "
+                          "flies on)",
+                          f16d_sim_errmsg(s->sim));
     lua_pushnumber(L, f16d_sim_time(s->sim));
     return 1;
 }
@@ -208,8 +211,8 @@ static void push_summary(lua_State *L, l_sim *s, f16d_recorder *rec, uint64_t st
     }
     lua_setfield(L, -2, "envelope_exits");
     f16d_stop stop;
-    int grounded = f16d_sim_last_stop(s->sim, &stop) == F16D_OK &&
-                   stop.status == F16D_E_GROUND_IMPACT;
+    int grounded =
+        f16d_sim_last_stop(s->sim, &stop) == F16D_OK && stop.status == F16D_E_GROUND_IMPACT;
     lua_pushstring(L, grounded ? "ground_impact" : "end_time");
     lua_setfield(L, -2, "stop");
     if (grounded) {
@@ -450,9 +453,10 @@ static const char **property_paths(lua_State *L, int idx, size_t *n)
             const char *p = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
             const char *got = p ? p : luaL_typename(L, -1);
             const char *near = p ? f16di_lua_prop_nearest(L, s, p) : NULL;
-            f16di_lua_input_error(L, 1, "run: unknown property '%s' (%s%s%ssim:properties() "
-                                  "lists them)", got,
-                                  near ? "did you mean '" : "", near ? near : "",
+            f16di_lua_input_error(L, 1,
+                                  "run: unknown property '%s' (%s%s%ssim:properties() "
+                                  "lists them)",
+                                  got, near ? "did you mean '" : "", near ? near : "",
                                   near ? "'? " : "");
         }
         lua_pop(L, 1);
@@ -476,10 +480,10 @@ enum {
     R_LOG,
     R_CSV,
     R_SUMMARY,
-    R_COLS,   /* the log columns by index, or nil */
+    R_COLS, /* the log columns by index, or nil */
     R_ON_ROW,
-    R_ROW,    /* the on_row table */
-    R_KEYS    /* the property names by index */
+    R_ROW, /* the on_row table */
+    R_KEYS /* the property names by index */
 };
 
 static int m_run(lua_State *L)

@@ -136,17 +136,19 @@ static void check_stack(lua_State *L, const struct f16d_lua *e)
 #else
     const char *here = &probe;
 #endif
-    size_t used = here < e->stack_base ? (size_t)(e->stack_base - here)
-                                        : (size_t)(here - e->stack_base);
+    size_t used =
+        here < e->stack_base ? (size_t)(e->stack_base - here) : (size_t)(here - e->stack_base);
     if (used > e->stack_limit)
-        luaL_error(L, "C stack overflow (coroutines resumed or closed inside each other too deeply)");
+        luaL_error(L,
+                   "C stack overflow (coroutines resumed or closed inside each other too deeply)");
 }
 
 /* co runs until the wrapped call returns: the watchdog arms it too. */
 static void push_running(lua_State *L, struct f16d_lua *e, lua_State *co)
 {
     if (e->n_running >= L_MAX_RUNNING)
-        luaL_error(L, "C stack overflow (coroutines resumed or closed inside each other too deeply)");
+        luaL_error(L,
+                   "C stack overflow (coroutines resumed or closed inside each other too deeply)");
     e->running[e->n_running] = co;
     e->n_running = e->n_running + 1;
 }
@@ -297,7 +299,7 @@ static int safe_randomseed(lua_State *L)
 static int find_module(lua_State *L, const char *name, const char *path)
 {
     const char *modname = luaL_gsub(L, name, ".", "/"); /* modname */
-    lua_pushliteral(L, "");                              /* modname tried */
+    lua_pushliteral(L, "");                             /* modname tried */
     while (*path) {
         size_t len = strcspn(path, ";");
         lua_pushlstring(L, path, len); /* modname tried template */
@@ -318,7 +320,8 @@ static int find_module(lua_State *L, const char *name, const char *path)
     }
     size_t n;
     const char *t = lua_tolstring(L, -1, &n);
-    lua_pushlstring(L, n >= 2 ? t + 2 : t, n >= 2 ? n - 2 : n); /* as searchpath's: no first "\n\t" */
+    lua_pushlstring(L, n >= 2 ? t + 2 : t,
+                    n >= 2 ? n - 2 : n); /* as searchpath's: no first "\n\t" */
     lua_replace(L, -3);
     lua_pop(L, 1);
     return 0;

@@ -112,8 +112,8 @@ static void apply_ground(lua_State *L, l_sim *s, int policy)
         policy = s->ctx->ground_override;
     if (f16d_damage_inert(s->damage))
         policy = F16D_GROUND_CONTINUE;
-    f16di_lua_raise(L, s, f16d_sim_set_ground_policy(s->sim, (f16d_ground_policy)policy),
-                    "ground", 1);
+    f16di_lua_raise(L, s, f16d_sim_set_ground_policy(s->sim, (f16d_ground_policy)policy), "ground",
+                    1);
 }
 
 /* sim:set_ground("stop" | "continue"): what a step that reaches the
@@ -189,8 +189,8 @@ static void apply_envelope(lua_State *L, l_sim *s, int idx, const char *what)
         if (k == 0) {
             int p = lua_type(L, -1) == LUA_TSTRING ? policy_index(lua_tostring(L, -1)) : -1;
             if (p < 0) {
-                const char *got = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1)
-                                                                 : luaL_typename(L, -1);
+                const char *got =
+                    lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : luaL_typename(L, -1);
                 const char *hint = f16di_lua_push_hint(L, "accepted", got, env_policies, 3);
                 f16di_lua_input_error(L, 1, "%s: envelope: unknown policy '%s' %s", what, got,
                                       hint);
@@ -303,7 +303,7 @@ int f16di_lua_sim_constructor(lua_State *L)
     luaL_checktype(L, 1, LUA_TTABLE);
     static const char *const keys[] = {
         "aircraft",          "dt",  "integrator", "controls", "physics", "reference_geometry",
-        "constant_airspeed", "xcg", "envelope",   "ground",  NULL};
+        "constant_airspeed", "xcg", "envelope",   "ground",   NULL};
     f16di_lua_check_keys(L, 1, "sim", "option", keys);
     const l_ctx *ctx = f16di_lua_ctx(L);
     cfg.dt_s = opt_number(L, 1, "dt", cfg.dt_s);
@@ -336,7 +336,8 @@ int f16di_lua_sim_constructor(lua_State *L)
         if (!ac_path)
             return luaL_error(L, "sim option 'aircraft': path of a geometry JSON expected");
     }
-    const char *ac_file = ac_path ? f16di_lua_input_path(L, ac_path, "sim option 'aircraft'") : NULL;
+    const char *ac_file =
+        ac_path ? f16di_lua_input_path(L, ac_path, "sim option 'aircraft'") : NULL;
     lua_settop(L, 1);
     lua_pushstring(L, ac_path ? ac_path : ""); /* 2: the names, alive */
     lua_pushstring(L, ac_file ? ac_file : ""); /* 3 */
@@ -362,7 +363,7 @@ int f16di_lua_sim_constructor(lua_State *L)
         return luaL_error(L, "sim: %s", f16d_strerror(st));
     s->damage = f16d_sim_damage(s->sim);
     s->closed = 0;
-    f16di_lua_sim_account(L, s); /* a sim's C memory counts against the limit */
+    f16di_lua_sim_account(L, s);  /* a sim's C memory counts against the limit */
     if (ctx->reference_depth > 0) /* made by the setup of a healthy reference */
         f16d_damage_set_inert(s->damage, 1);
     apply_ground(L, s, ground);

@@ -32,8 +32,8 @@
 #define TAIL_ARM_M 4.5
 #define TAIL_SPAN_POS_M 1.6
 const double f16di_cl_dstab_per_rad = -DCM_DEL_PER_RAD * (F16D_BASE_CBAR_FT * F16D_M_PER_FT) /
-                                     TAIL_ARM_M * TAIL_SPAN_POS_M /
-                                     (F16D_BASE_B_FT * F16D_M_PER_FT);
+                                      TAIL_ARM_M * TAIL_SPAN_POS_M /
+                                      (F16D_BASE_B_FT * F16D_M_PER_FT);
 
 void f16di_aero_build(const f16d_plant *p, const double *x, f16d_aero_coeffs *c)
 {

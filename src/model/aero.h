@@ -9,7 +9,7 @@
 #include "model/plant.h"
 
 typedef struct f16d_aero_coeffs {
-    double CX, CY, CZ, Cl, Cm, Cn;     /* body-axis totals about the reference point */
+    double CX, CY, CZ, Cl, Cm, Cn;       /* body-axis totals about the reference point */
     double dCy, dCx, dCz, dMx, dMy, dMz; /* the damage deltas in use (specification names) */
 } f16d_aero_coeffs;
 

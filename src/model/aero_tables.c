@@ -118,7 +118,7 @@ double f16di_cy(double beta_deg, double ail_deg, double rdr_deg)
 /* ------------------------------------------------------------------ */
 /* CZ(alpha) with the beta and elevator corrections (subroutine CZ)     */
 /* ------------------------------------------------------------------ */
-static const double CZ[NA] = {.770, .241, -.100, -.416, -.731, -1.053,
+static const double CZ[NA] = {.770,   .241,   -.100,  -.416,  -.731,  -1.053,
                               -1.366, -1.646, -1.917, -2.120, -2.248, -2.229};
 
 double f16di_cz(double alpha_deg, double beta_deg, double el_deg)
@@ -258,7 +258,7 @@ const f16di_aero_table_data f16di_aero_data = {DAMP, CX, CZ, CM, CL, CN, DLDA, D
 /* All lookups of one evaluation, sharing the cells                    */
 /* ------------------------------------------------------------------ */
 void f16di_aero_tables_eval(double alpha_deg, double beta_deg, double el_deg, double ail_deg,
-                           double rdr_deg, f16d_table_values *v)
+                            double rdr_deg, f16d_table_values *v)
 {
     const cell a = alpha_cell(alpha_deg);
     const cell e = locate(el_deg / 12.0, -2, 2);

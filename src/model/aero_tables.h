@@ -35,7 +35,7 @@ typedef struct f16d_table_values {
 } f16d_table_values;
 
 void f16di_aero_tables_eval(double alpha_deg, double beta_deg, double el_deg, double ail_deg,
-                           double rdr_deg, f16d_table_values *v);
+                            double rdr_deg, f16d_table_values *v);
 
 /* The axial force at zero elevator, CX(alpha, 0), whose lift-dependent
  * part CX(alpha, 0) - CX(alpha_0, 0) physics "consistent" shares among the

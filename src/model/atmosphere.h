@@ -8,7 +8,7 @@
 
 typedef struct f16d_air_data {
     double mach;
-    double qbar_psf;   /* dynamic pressure, lbf/ft^2 */
+    double qbar_psf; /* dynamic pressure, lbf/ft^2 */
     double rho_slugft3;
 } f16d_air_data;
 

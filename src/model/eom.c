@@ -75,8 +75,8 @@ void f16di_plant_init(f16d_plant *p, double xcg)
  * force acts at its local sideslip beta + (R x_f - P z_f)/Vt (rotation
  * about the CG); its moments have the arms to the reference point.
  */
-static void plant_shares(f16d_plant_shares *o, const f16d_aero_shares *s, double S_ft2,
-                         double b_ft, double cbar_ft, double x_ref_ft)
+static void plant_shares(f16d_plant_shares *o, const f16d_aero_shares *s, double S_ft2, double b_ft,
+                         double cbar_ft, double x_ref_ft)
 {
     const double ft = F16D_M_PER_FT, ft2 = ft * ft, ft3 = ft2 * ft;
     const double cx0 = f16di_cx_el0(f16di_zero_lift_alpha_deg());
@@ -109,9 +109,8 @@ static void plant_shares(f16d_plant_shares *o, const f16d_aero_shares *s, double
 }
 
 f16d_status f16di_plant_apply_effects(f16d_plant *p, const f16d_damage_effects *now,
-                                     const f16d_damage_effects *h,
-                                     f16d_reference_geometry refgeom, double xcg,
-                                     int constant_airspeed)
+                                      const f16d_damage_effects *h, f16d_reference_geometry refgeom,
+                                      double xcg, int constant_airspeed)
 {
     f16d_plant q;
     f16di_plant_init(&q, xcg);
@@ -135,7 +134,8 @@ f16d_status f16di_plant_apply_effects(f16d_plant *p, const f16d_damage_effects *
     }
     if (changed) {
         set_inertia(&q, J[0], J[1], J[2], J[3], J[4], J[5]);
-        if (!f16di_invert3((const double(*)[3])q.J, q.Jinv) || !(J[0] > 0.0 && J[1] > 0.0 && J[2] > 0.0))
+        if (!f16di_invert3((const double(*)[3])q.J, q.Jinv) ||
+            !(J[0] > 0.0 && J[1] > 0.0 && J[2] > 0.0))
             return F16D_E_INVALID_ARG;
     }
     for (int i = 0; i < 3; i++) {
@@ -172,7 +172,7 @@ f16d_status f16di_plant_apply_effects(f16d_plant *p, const f16d_damage_effects *
 }
 
 void f16di_plant_rhs(const f16d_plant *p, const double *x, const double *u, int bypass_actuators,
-                    double *xd, f16d_plant_out *out)
+                     double *xd, f16d_plant_out *out)
 {
     const double vt = x[X_VT], alpha = x[X_ALPHA], beta = x[X_BETA];
     const double P = x[X_P], Q = x[X_Q], R = x[X_R];
@@ -233,7 +233,7 @@ void f16di_plant_rhs(const f16d_plant *p, const double *x, const double *u, int 
     xd[X_PSI] = (qsph + rcph) / cth;
 
     /* rotational dynamics: J w' = M - w x (J w + h), h = (hx, 0, 0) */
-    const double (*J)[3] = p->J, (*Ji)[3] = p->Jinv;
+    const double(*J)[3] = p->J, (*Ji)[3] = p->Jinv;
     const double hx = J[0][0] * P + J[0][1] * Q + J[0][2] * R + F16D_HX;
     const double hy = J[1][0] * P + J[1][1] * Q + J[1][2] * R;
     const double hz = J[2][0] * P + J[2][1] * Q + J[2][2] * R;

@@ -18,11 +18,20 @@ enum {
     X_VT = 0, /* true airspeed, ft/s */
     X_ALPHA,  /* rad */
     X_BETA,   /* rad */
-    X_PHI, X_THETA, X_PSI, /* rad */
-    X_P, X_Q, X_R,         /* rad/s */
-    X_NORTH, X_EAST, X_ALT, /* ft */
-    X_POW,    /* engine power, percent */
-    X_STAB_L, X_STAB_R, X_AIL, X_RUD, /* surface positions, rad */
+    X_PHI,
+    X_THETA,
+    X_PSI, /* rad */
+    X_P,
+    X_Q,
+    X_R, /* rad/s */
+    X_NORTH,
+    X_EAST,
+    X_ALT, /* ft */
+    X_POW, /* engine power, percent */
+    X_STAB_L,
+    X_STAB_R,
+    X_AIL,
+    X_RUD, /* surface positions, rad */
     X_COUNT
 };
 
@@ -31,15 +40,15 @@ enum { U_THROTTLE = 0, U_STAB_L, U_STAB_R, U_AIL, U_RUD, U_COUNT };
 
 /* Base model constants (Stevens & Lewis, Table 3.5-1). */
 #define F16D_BASE_MASS_SLUG (1.0 / 1.57e-3)
-#define F16D_BASE_JXX 9496.0  /* slug ft^2 */
+#define F16D_BASE_JXX 9496.0 /* slug ft^2 */
 #define F16D_BASE_JYY 55814.0
 #define F16D_BASE_JZZ 63100.0
 #define F16D_BASE_JXZ 982.0
 #define F16D_BASE_S_FT2 300.0
 #define F16D_BASE_B_FT 30.0
 #define F16D_BASE_CBAR_FT 11.32
-#define F16D_XCGR 0.35        /* aero reference point, fraction of cbar */
-#define F16D_HX 160.0         /* engine angular momentum, slug ft^2/s */
+#define F16D_XCGR 0.35 /* aero reference point, fraction of cbar */
+#define F16D_HX 160.0  /* engine angular momentum, slug ft^2/s */
 #define F16D_G_FPS2 32.17
 
 /* Rolling moment per radian of differential stabilator (docs/physics.md). */
@@ -63,23 +72,23 @@ typedef struct f16d_plant_shares {
     double cx0;                         /* CX(alpha_0, 0): the zero-lift axial force */
     double dcx0, dcn0;                  /* profile and jagged-edge drag, its yaw */
     double fy0, fyr, fyp, fn0, fnr, fnp, fl0, flr, flp; /* the lost fin, ft and 1/rad */
-    int has_fin;                        /* nonzero when a fin section is lost */
+    int has_fin;                                        /* nonzero when a fin section is lost */
 } f16d_plant_shares;
 
 typedef struct f16d_plant {
     double mass_slug, inv_mass;
-    double J[3][3];     /* inertia matrix [[Jxx,-Jxy,-Jxz],...], slug ft^2 */
-    double Jinv[3][3];  /* its inverse, computed once per event */
+    double J[3][3];              /* inertia matrix [[Jxx,-Jxy,-Jxz],...], slug ft^2 */
+    double Jinv[3][3];           /* its inverse, computed once per event */
     double S_ft2, b_ft, cbar_ft; /* reference geometry used in the equations */
-    double d_aero_ft[3];   /* aero reference point minus current CG */
-    double d_thrust_ft[3]; /* thrust line point (healthy CG) minus current CG */
-    double thrust_factor;  /* T_eff = thrust_factor * T_base */
+    double d_aero_ft[3];         /* aero reference point minus current CG */
+    double d_thrust_ft[3];       /* thrust line point (healthy CG) minus current CG */
+    double thrust_factor;        /* T_eff = thrust_factor * T_base */
     /* cached deltas (specification names), see damage_effects.h */
     double Cy_alpha, Cx0, Cz_beta, Mx_alpha, My_alpha, Mz0;
     int has_deltas;
-    f16d_plant_shares sh;  /* physics "consistent", used only when has_shares */
+    f16d_plant_shares sh; /* physics "consistent", used only when has_shares */
     int has_shares;
-    double surf_eff[4];    /* aerodynamic effectiveness per channel */
+    double surf_eff[4]; /* aerodynamic effectiveness per channel */
     int constant_airspeed;
     double xcg;
 } f16d_plant;
@@ -89,7 +98,7 @@ typedef struct f16d_plant_out {
     double mach, qbar_psf, thrust_lbf, thrust_base_lbf;
     double CX, CY, CZ, Cl, Cm, Cn;
     double dCy, dCx, dCz, dMx, dMy, dMz;
-    double F_lbf[3];  /* aero + thrust */
+    double F_lbf[3];   /* aero + thrust */
     double M_ftlbf[3]; /* about the current CG */
     double nz_g;
 } f16d_plant_out;
@@ -102,14 +111,14 @@ void f16di_plant_init(f16d_plant *p, double xcg);
  * bit for bit. Returns F16D_E_INVALID_ARG if the inertia is singular or the
  * mass not positive (the message is left to the caller). */
 f16d_status f16di_plant_apply_effects(f16d_plant *p, const f16d_damage_effects *now,
-                                     const f16d_damage_effects *healthy,
-                                     f16d_reference_geometry refgeom, double xcg,
-                                     int constant_airspeed);
+                                      const f16d_damage_effects *healthy,
+                                      f16d_reference_geometry refgeom, double xcg,
+                                      int constant_airspeed);
 
 /* xd = f(x, u). With bypass_actuators the surface states are taken as the
  * positions and their derivatives are zero. out may be NULL. */
 void f16di_plant_rhs(const f16d_plant *p, const double *x, const double *u, int bypass_actuators,
-                    double *xd, f16d_plant_out *out);
+                     double *xd, f16d_plant_out *out);
 
 /* 3x3 inverse; returns 0 if singular. */
 int f16di_invert3(const double a[3][3], double inv[3][3]);

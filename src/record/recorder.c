@@ -263,8 +263,8 @@ f16d_status f16d_recorder_start(f16d_recorder *rec)
             return fail(rec, F16D_E_NOMEM, "%s: out of memory", rec->csv_shown);
         for (size_t i = 0; i < rec->n; i++)
             cols[i] = rec->names[i];
-        f16d_status st = f16di_csv_open(&rec->csv, rec->root, rec->csv_path, cols, rec->n,
-                                        rec->err, sizeof rec->err);
+        f16d_status st = f16di_csv_open(&rec->csv, rec->root, rec->csv_path, cols, rec->n, rec->err,
+                                        sizeof rec->err);
         free(cols);
         if (st != F16D_OK)
             return st;

@@ -39,12 +39,12 @@ f16d_status f16d_sim_set_envelope(f16d_sim *sim, const f16d_envelope *env)
         !isfinite(env->beta_max_rad) || !isfinite(env->airspeed_min_mps) ||
         !isfinite(env->altitude_min_m))
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                             "envelope: limits must be finite with alpha_min < alpha_max and "
-                             "beta_max > 0");
+                              "envelope: limits must be finite with alpha_min < alpha_max and "
+                              "beta_max > 0");
     if (env->policy != F16D_ENVELOPE_WARN && env->policy != F16D_ENVELOPE_STOP &&
         env->policy != F16D_ENVELOPE_IGNORE)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "envelope: unknown policy %d",
-                             (int)env->policy);
+                              (int)env->policy);
     sim->envelope = *env;
     return F16D_OK;
 }
@@ -89,8 +89,8 @@ static int describe(const f16d_envelope *e, const double *x, unsigned bit, doubl
 {
     switch (bit) {
     case F16D_ENV_ALPHA:
-        return snprintf(buf, len, "t = %.4g s: alpha %.2f deg left the model's %.3g..%.3g deg",
-                        t, x[X_ALPHA] * F16D_DEG_PER_RAD, e->alpha_min_rad * F16D_DEG_PER_RAD,
+        return snprintf(buf, len, "t = %.4g s: alpha %.2f deg left the model's %.3g..%.3g deg", t,
+                        x[X_ALPHA] * F16D_DEG_PER_RAD, e->alpha_min_rad * F16D_DEG_PER_RAD,
                         e->alpha_max_rad * F16D_DEG_PER_RAD);
     case F16D_ENV_BETA:
         return snprintf(buf, len, "t = %.4g s: beta %.2f deg beyond +-%.3g deg", t,
@@ -105,17 +105,20 @@ static int describe(const f16d_envelope *e, const double *x, unsigned bit, doubl
 }
 
 /* The state keys of the quantities, by bit (F16D_ENV_ALPHA first). */
-static const char *const quantity_keys[] = {"alpha_rad", "beta_rad", "airspeed_mps",
-                                            "altitude_m"};
+static const char *const quantity_keys[] = {"alpha_rad", "beta_rad", "airspeed_mps", "altitude_m"};
 
 /* The value of quantity k (quantity_keys' order) of x, SI. */
 static double quantity_value(const double *x, unsigned k)
 {
     switch (k) {
-    case 0: return x[X_ALPHA];
-    case 1: return x[X_BETA];
-    case 2: return x[X_VT] * F16D_M_PER_FT;
-    default: return x[X_ALT] * F16D_M_PER_FT;
+    case 0:
+        return x[X_ALPHA];
+    case 1:
+        return x[X_BETA];
+    case 2:
+        return x[X_VT] * F16D_M_PER_FT;
+    default:
+        return x[X_ALT] * F16D_M_PER_FT;
     }
 }
 
@@ -155,7 +158,7 @@ const char *f16d_sim_warning(const f16d_sim *sim, size_t i)
 }
 
 f16d_status f16di_envelope_check(f16d_sim *sim, const double *x_new, double t_new,
-                                const char **quantity)
+                                 const char **quantity)
 {
     const f16d_envelope *e = &sim->envelope;
     if (e->policy == F16D_ENVELOPE_IGNORE)
@@ -172,7 +175,7 @@ f16d_status f16di_envelope_check(f16d_sim *sim, const double *x_new, double t_ne
             sim->envelope_violations |= bits;
             *quantity = quantity_keys[k];
             return f16di_sim_fail(sim, F16D_E_ENVELOPE, "%s; stopped (envelope policy 'stop')",
-                                 msg);
+                                  msg);
         }
         if (!(sim->envelope_violations & bit)) {
             sim->envelope_violations |= bit;

@@ -10,7 +10,7 @@
  * policy: F16D_OK (possibly after a warning) or F16D_E_ENVELOPE with
  * *quantity the state key of the quantity that stopped it. */
 f16d_status f16di_envelope_check(f16d_sim *sim, const double *x_new, double t_new,
-                                const char **quantity);
+                                 const char **quantity);
 
 /* Bits (F16D_ENV_*) of the quantities of x (internal units) outside e. */
 unsigned f16di_envelope_outside(const f16d_envelope *e, const double *x);

@@ -18,10 +18,10 @@
 #include "sim/sim_internal.h"
 #include "sim/state_convert.h"
 
-#define CHECK_SIM(sim)                   \
-    do {                                 \
-        if (!(sim))                      \
-            return F16D_E_INVALID_ARG;   \
+#define CHECK_SIM(sim)                                                                             \
+    do {                                                                                           \
+        if (!(sim))                                                                                \
+            return F16D_E_INVALID_ARG;                                                             \
     } while (0)
 
 void f16d_sim_config_default(f16d_sim_config *cfg)
@@ -53,8 +53,10 @@ static int valid_xcg(double xcg)
 static const f16d_stepper *stepper_of(f16d_integrator integ)
 {
     switch (integ) {
-    case F16D_INTEGRATOR_RK4: return &f16di_stepper_rk4;
-    case F16D_INTEGRATOR_EULER: return &f16di_stepper_euler;
+    case F16D_INTEGRATOR_RK4:
+        return &f16di_stepper_rk4;
+    case F16D_INTEGRATOR_EULER:
+        return &f16di_stepper_euler;
     }
     return NULL;
 }
@@ -128,15 +130,14 @@ f16d_status f16di_sim_refresh_plant(f16d_sim *sim)
     const f16d_damage_effects *e = f16di_damage_effects_of(sim->damage);
     if (e->version == sim->effects_version)
         return F16D_OK;
-    f16d_status st = f16di_plant_build(&sim->plant, e, &sim->healthy, &sim->healthy_geometry,
-                                       f16d_damage_physics(sim->damage),
-                                       sim->cfg.reference_geometry, sim->cfg.xcg,
-                                       sim->cfg.constant_airspeed);
+    f16d_status st = f16di_plant_build(
+        &sim->plant, e, &sim->healthy, &sim->healthy_geometry, f16d_damage_physics(sim->damage),
+        sim->cfg.reference_geometry, sim->cfg.xcg, sim->cfg.constant_airspeed);
     if (st != F16D_OK)
         return f16di_sim_fail(sim, st,
-                             "damage leaves no physical aircraft (mass %.6g kg, inertia "
-                             "singular or not positive)",
-                             e->mass_kg);
+                              "damage leaves no physical aircraft (mass %.6g kg, inertia "
+                              "singular or not positive)",
+                              e->mass_kg);
     sim->effects_version = e->version;
     return F16D_OK;
 }
@@ -280,7 +281,7 @@ f16d_status f16d_sim_set_xcg(f16d_sim *sim, double xcg)
     CHECK_SIM(sim);
     if (!valid_xcg(xcg))
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "xcg %g outside [0, 1] (fraction of cbar)",
-                             xcg);
+                              xcg);
     sim->cfg.xcg = xcg;
     f16di_sim_touch(sim);
     return rebuild_plant(sim);
@@ -370,22 +371,22 @@ static f16d_status check_state(f16d_sim *sim, const f16d_state *s)
     int bad = 0;
     if (!f16di_state_internal_finite(x, &bad))
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "state field '%s' is not finite (%g)",
-                             f16di_state_key(bad), x[bad]);
+                              f16di_state_key(bad), x[bad]);
     if (!(s->airspeed_mps > 0.0))
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                             "state field 'airspeed_mps' must be > 0 (got %g)", s->airspeed_mps);
+                              "state field 'airspeed_mps' must be > 0 (got %g)", s->airspeed_mps);
     if (fabs(cos(s->theta_rad)) < 1e-9)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                             "state field 'theta_rad' = %g is at the Euler singularity (+-90 deg)",
-                             s->theta_rad);
+                              "state field 'theta_rad' = %g is at the Euler singularity (+-90 deg)",
+                              s->theta_rad);
     if (s->power_pct < 0.0 || s->power_pct > 100.0)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                             "state field 'power_pct' %g outside the engine's 0..100 %%",
-                             s->power_pct);
+                              "state field 'power_pct' %g outside the engine's 0..100 %%",
+                              s->power_pct);
     if (fabs(s->alpha_rad) >= 0.5 * F16D_PI || fabs(s->beta_rad) >= 0.5 * F16D_PI)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                             "alpha %g rad / beta %g rad must be within +-90 deg", s->alpha_rad,
-                             s->beta_rad);
+                              "alpha %g rad / beta %g rad must be within +-90 deg", s->alpha_rad,
+                              s->beta_rad);
     return F16D_OK;
 }
 
@@ -425,10 +426,10 @@ static f16d_status check_controls(f16d_sim *sim, const f16d_controls *c)
     for (int i = 0; i < 5; i++)
         if (!isfinite(v[i]))
             return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "control '%s' is not finite (%g)",
-                                 names[i], v[i]);
+                                  names[i], v[i]);
     if (c->throttle < 0.0 || c->throttle > 1.0)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "control 'throttle' %g outside [0, 1]",
-                             c->throttle);
+                              c->throttle);
     return F16D_OK;
 }
 
@@ -463,9 +464,9 @@ f16d_status f16d_sim_set_control_vector(f16d_sim *sim, double throttle, const do
     if (sim->cfg.controls_layout == F16D_CONTROLS_SPLIT_STAB) {
         if (n != 4)
             return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                                 "split-stab layout takes 4 commands [stab_left, stab_right, "
-                                 "aileron, rudder], got %zu",
-                                 n);
+                                  "split-stab layout takes 4 commands [stab_left, stab_right, "
+                                  "aileron, rudder], got %zu",
+                                  n);
         c.stab_left_rad = u[0];
         c.stab_right_rad = u[1];
         c.aileron_rad = u[2];
@@ -473,8 +474,8 @@ f16d_status f16d_sim_set_control_vector(f16d_sim *sim, double throttle, const do
     } else {
         if (n != 3)
             return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                                 "legacy layout takes 3 commands [stab, aileron, rudder], got %zu",
-                                 n);
+                                  "legacy layout takes 3 commands [stab, aileron, rudder], got %zu",
+                                  n);
         c.stab_left_rad = c.stab_right_rad = u[0];
         c.aileron_rad = u[1];
         c.rudder_rad = u[2];
@@ -539,7 +540,8 @@ void f16di_wrap_angle(double *a)
 #if defined(__GNUC__)
 __attribute__((cold, noinline))
 #endif
-static f16d_status stopped(f16d_sim *sim, f16d_status st, const char *quantity)
+static f16d_status
+stopped(f16d_sim *sim, f16d_status st, const char *quantity)
 {
     f16d_stop *s = &sim->stop;
     s->status = st;
@@ -567,7 +569,8 @@ static double vertical_speed(const f16d_sim *sim, const double *x)
 #if defined(__GNUC__)
 __attribute__((cold, noinline))
 #endif
-static f16d_status ground_impact(f16d_sim *sim, const double *x_prev, double t_prev, double dt)
+static f16d_status
+ground_impact(f16d_sim *sim, const double *x_prev, double t_prev, double dt)
 {
     const double h0 = x_prev[X_ALT] * F16D_M_PER_FT, h1 = sim->x[X_ALT] * F16D_M_PER_FT;
     const double w = h0 > 0.0 && h0 > h1 ? h0 / (h0 - h1) : 1.0;
@@ -585,7 +588,8 @@ static f16d_status ground_impact(f16d_sim *sim, const double *x_prev, double t_p
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
-static inline f16d_status step_once(f16d_sim *sim)
+static inline f16d_status
+step_once(f16d_sim *sim)
 {
     const double t_prev = f16d_sim_time(sim);
     const double t_curr = sim->t_origin_s + (double)(sim->steps + 1) * sim->cfg.dt_s;
@@ -594,7 +598,7 @@ static inline f16d_status step_once(f16d_sim *sim)
     f16d_status st = f16d_damage_update(sim->damage, t_prev, t_curr, NULL);
     if (st != F16D_OK)
         return f16di_sim_fail(sim, st, "damage update at t = %.6g s: %s", t_curr,
-                             f16d_damage_errmsg(sim->damage));
+                              f16d_damage_errmsg(sim->damage));
     st = f16di_sim_refresh_plant(sim);
     if (st != F16D_OK)
         return st;
@@ -606,14 +610,14 @@ static inline f16d_status step_once(f16d_sim *sim)
     st = f16d_damage_map_controls(sim->damage, t_prev, ucmd, 4, ueff);
     if (st != F16D_OK)
         return f16di_sim_fail(sim, st, "control mapping at t = %.6g s: %s", t_prev,
-                             f16d_damage_errmsg(sim->damage));
+                              f16d_damage_errmsg(sim->damage));
     sim->u_eff[U_THROTTLE] = sim->u_cmd[U_THROTTLE];
     for (int i = 0; i < 4; i++) {
         if (!isfinite(ueff[i]))
             return f16di_sim_fail(sim, F16D_E_CALLBACK,
-                                 "control mapping at t = %.6g s gave a non-finite command on "
-                                 "channel %d",
-                                 t_prev, i);
+                                  "control mapping at t = %.6g s gave a non-finite command on "
+                                  "channel %d",
+                                  t_prev, i);
         sim->u_eff[U_STAB_L + i] = ueff[i];
     }
 
@@ -627,8 +631,8 @@ static inline f16d_status step_once(f16d_sim *sim)
     if (!f16di_state_internal_finite(sim->x, &bad)) {
         memcpy(sim->x, x_prev, sizeof x_prev); /* keep the last finite state */
         f16di_sim_fail(sim, F16D_E_DIVERGED,
-                      "state '%s' became non-finite in the step from t = %.6g s to %.6g s",
-                      f16di_state_key(bad), t_prev, t_curr);
+                       "state '%s' became non-finite in the step from t = %.6g s to %.6g s",
+                       f16di_state_key(bad), t_prev, t_curr);
         return stopped(sim, F16D_E_DIVERGED, f16di_state_key(bad));
     }
     /* The equations divide by Vt: a non-positive airspeed is a numerical
@@ -637,9 +641,9 @@ static inline f16d_status step_once(f16d_sim *sim)
         double v = sim->x[X_VT] * F16D_M_PER_FT;
         memcpy(sim->x, x_prev, sizeof x_prev);
         f16di_sim_fail(sim, F16D_E_DIVERGED,
-                      "state 'airspeed_mps' became %.6g (not positive) in the step from "
-                      "t = %.6g s to %.6g s",
-                      v, t_prev, t_curr);
+                       "state 'airspeed_mps' became %.6g (not positive) in the step from "
+                       "t = %.6g s to %.6g s",
+                       v, t_prev, t_curr);
         return stopped(sim, F16D_E_DIVERGED, "airspeed_mps");
     }
     /* phi and psi enter the equations only through sin and cos: keep them
@@ -804,9 +808,9 @@ f16d_status f16d_sim_derivatives(f16d_sim *sim, const f16d_state *state,
     int bad = 0;
     if (!f16di_state_internal_finite(xd, &bad))
         return f16di_sim_fail(sim, F16D_E_DIVERGED,
-                             "derivative of '%s' is not finite at this state (outside the "
-                             "model's numerical range)",
-                             f16di_state_key(bad));
+                              "derivative of '%s' is not finite at this state (outside the "
+                              "model's numerical range)",
+                              f16di_state_key(bad));
     f16di_state_rate_from_internal(xd, xdot);
     if (outputs)
         outputs_from_plant(&po, outputs);
@@ -820,14 +824,14 @@ f16d_status f16d_sim_observation(f16d_sim *sim, double *obs, size_t n, size_t *w
     const size_t n_damage = f16d_aircraft_section_count(f16d_damage_aircraft(sim->damage)) + 1;
     if (n < F16D_STATE_COUNT + n_damage)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                             "observation: buffer of %zu doubles, %zu needed", n,
-                             F16D_STATE_COUNT + n_damage);
+                              "observation: buffer of %zu doubles, %zu needed", n,
+                              F16D_STATE_COUNT + n_damage);
     f16d_state s;
     f16di_state_from_internal(sim->x, &s);
     f16di_state_to_array(&s, obs);
     size_t k = 0;
-    f16d_status st = f16d_damage_observation(sim->damage, obs + F16D_STATE_COUNT,
-                                             n - F16D_STATE_COUNT, &k);
+    f16d_status st =
+        f16d_damage_observation(sim->damage, obs + F16D_STATE_COUNT, n - F16D_STATE_COUNT, &k);
     if (st != F16D_OK)
         return st;
     if (written)

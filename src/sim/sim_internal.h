@@ -34,17 +34,17 @@ typedef struct f16di_property_cache {
 
 struct f16d_sim {
     f16d_sim_config cfg;
-    f16d_aircraft *aircraft;   /* owned copy */
-    f16d_damage *damage;       /* owned */
-    f16d_damage_effects healthy; /* effects of the healthy aircraft */
+    f16d_aircraft *aircraft;        /* owned copy */
+    f16d_damage *damage;            /* owned */
+    f16d_damage_effects healthy;    /* effects of the healthy aircraft */
     f16d_geometry healthy_geometry; /* section aggregates healthy (delta normalisation) */
-    uint64_t effects_version;  /* version the plant was last built from */
+    uint64_t effects_version;       /* version the plant was last built from */
     f16d_plant plant;
     const f16d_stepper *stepper;
 
-    double x[X_COUNT];         /* state, internal units */
-    double u_cmd[U_COUNT];     /* commands (internal layout, split-stab) */
-    double u_eff[U_COUNT];     /* effective commands of the last step */
+    double x[X_COUNT];     /* state, internal units */
+    double u_cmd[U_COUNT]; /* commands (internal layout, split-stab) */
+    double u_eff[U_COUNT]; /* effective commands of the last step */
 
     f16d_envelope envelope;
     unsigned envelope_violations; /* quantities already warned about */
@@ -58,10 +58,10 @@ struct f16d_sim {
     f16d_warning_info *warning_info;       /* the same as data */
     size_t n_warnings;
 
-    uint64_t steps;            /* steps taken since the time origin */
-    uint64_t revision;         /* bumped by f16di_sim_touch; starts at 1 */
+    uint64_t steps;    /* steps taken since the time origin */
+    uint64_t revision; /* bumped by f16di_sim_touch; starts at 1 */
     f16di_property_cache props;
-    double t_origin_s;         /* time at steps == 0 */
+    double t_origin_s; /* time at steps == 0 */
     double work[F16D_STEPPER_MAX_WORK * X_COUNT];
     char err[512];
 };

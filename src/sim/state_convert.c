@@ -9,8 +9,8 @@
 #include "model/units.h"
 
 static const char *const KEYS[F16D_STATE_COUNT] = {
-    "airspeed_mps", "alpha_rad",  "beta_rad",       "phi_rad",        "theta_rad",  "psi_rad",
-    "p_rps",        "q_rps",      "r_rps",          "north_m",        "east_m",     "altitude_m",
+    "airspeed_mps", "alpha_rad",     "beta_rad",       "phi_rad",     "theta_rad", "psi_rad",
+    "p_rps",        "q_rps",         "r_rps",          "north_m",     "east_m",    "altitude_m",
     "power_pct",    "stab_left_rad", "stab_right_rad", "aileron_rad", "rudder_rad"};
 
 const char *f16di_state_key(int i)
@@ -66,9 +66,9 @@ void f16di_state_from_internal(const double *x, f16d_state *s)
 void f16di_state_to_array(const f16d_state *s, double v[F16D_STATE_COUNT])
 {
     const double m[F16D_STATE_COUNT] = {
-        s->airspeed_mps, s->alpha_rad,  s->beta_rad,      s->phi_rad,        s->theta_rad,
-        s->psi_rad,      s->p_rps,      s->q_rps,         s->r_rps,          s->north_m,
-        s->east_m,       s->altitude_m, s->power_pct,     s->stab_left_rad,  s->stab_right_rad,
+        s->airspeed_mps, s->alpha_rad,  s->beta_rad,  s->phi_rad,       s->theta_rad,
+        s->psi_rad,      s->p_rps,      s->q_rps,     s->r_rps,         s->north_m,
+        s->east_m,       s->altitude_m, s->power_pct, s->stab_left_rad, s->stab_right_rad,
         s->aileron_rad,  s->rudder_rad};
     for (int i = 0; i < F16D_STATE_COUNT; i++)
         v[i] = m[i];

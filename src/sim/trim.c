@@ -30,14 +30,14 @@ typedef struct {
     f16d_sim *sim;
     const f16d_trim_request *req;
     double vt_fps, alt_ft;
-    int n;            /* number of unknowns */
-    int split;        /* stab halves separate */
-    int free_bank;    /* z holds phi instead of beta */
+    int n;         /* number of unknowns */
+    int split;     /* stab halves separate */
+    int free_bank; /* z holds phi instead of beta */
 } trim_problem;
 
 /* z layout: thr, el | (stab_l, stab_r), ail, rud, alpha, beta | phi */
-static void unpack(const trim_problem *tp, const double *z, double *u, double *alpha,
-                   double *beta, double *phi_free)
+static void unpack(const trim_problem *tp, const double *z, double *u, double *alpha, double *beta,
+                   double *phi_free)
 {
     int i = 0;
     u[U_THROTTLE] = z[i++];
@@ -109,7 +109,7 @@ static f16d_status build(const trim_problem *tp, const double *z, double *x, dou
     f16d_status st = f16d_damage_map_controls(sim->damage, f16d_sim_time(sim), cmd, 4, eff);
     if (st != F16D_OK)
         return f16di_sim_fail(sim, st, "trim: control mapping failed: %s",
-                             f16d_damage_errmsg(sim->damage));
+                              f16d_damage_errmsg(sim->damage));
     x[X_STAB_L] = eff[0];
     x[X_STAB_R] = eff[1];
     x[X_AIL] = eff[2];
@@ -117,8 +117,8 @@ static f16d_status build(const trim_problem *tp, const double *z, double *x, dou
     return F16D_OK;
 }
 
-static const double WEIGHTS[N_RES] = {1.0, 10.0, 10.0, 3.1622776601683795, 3.1622776601683795,
-                                      3.1622776601683795};
+static const double WEIGHTS[N_RES] = {
+    1.0, 10.0, 10.0, 3.1622776601683795, 3.1622776601683795, 3.1622776601683795};
 
 static f16d_status residual(const trim_problem *tp, const double *z, double *r)
 {
@@ -288,7 +288,8 @@ static void surfaces_not_commanded(const f16d_damage *dmg, char *buf, size_t len
     size_t used = 0, n = f16d_damage_control_failure_count(dmg);
     buf[0] = '\0';
     f16d_engine_state eng;
-    if (f16d_damage_engine(dmg, &eng) == F16D_OK && (eng.hard_failure || eng.thrust_factor == 0.0)) {
+    if (f16d_damage_engine(dmg, &eng) == F16D_OK &&
+        (eng.hard_failure || eng.thrust_factor == 0.0)) {
         int w = snprintf(buf, len, "; no thrust (engine %s)",
                          eng.hard_failure ? "hard failure" : "thrust factor 0");
         used = w > 0 ? (size_t)w : 0;
@@ -329,23 +330,27 @@ f16d_status f16d_sim_trim(f16d_sim *sim, const f16d_trim_request *req, f16d_trim
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "trim: request fields must be finite");
     if (!(req->airspeed_mps > 0.0))
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "trim: airspeed_mps %g must be > 0",
-                             req->airspeed_mps);
+                              req->airspeed_mps);
     if (req->altitude_m < 0.0 || req->altitude_m > 20000.0)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                             "trim: altitude_m %g outside the engine tables' 0..15240 m (+margin)",
-                             req->altitude_m);
+                              "trim: altitude_m %g outside the engine tables' 0..15240 m (+margin)",
+                              req->altitude_m);
     if (fabs(req->gamma_rad) > 1.0)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "trim: gamma_rad %g beyond +-1 rad",
-                             req->gamma_rad);
+                              req->gamma_rad);
     if (req->free_bank && req->turn_rate_rps != 0.0)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG,
-                             "trim: free_bank applies to straight flight (turn_rate_rps = 0)");
+                              "trim: free_bank applies to straight flight (turn_rate_rps = 0)");
     f16d_status st = f16di_sim_refresh_plant(sim);
     if (st != F16D_OK)
         return st;
 
-    trim_problem tp = {sim, req, req->airspeed_mps * F16D_FT_PER_M,
-                       req->altitude_m * F16D_FT_PER_M, 0, req->split_stab != 0,
+    trim_problem tp = {sim,
+                       req,
+                       req->airspeed_mps * F16D_FT_PER_M,
+                       req->altitude_m * F16D_FT_PER_M,
+                       0,
+                       req->split_stab != 0,
                        req->free_bank != 0};
     tp.n = tp.split ? 7 : 6;
 
@@ -393,7 +398,7 @@ f16d_status f16d_sim_trim(f16d_sim *sim, const f16d_trim_request *req, f16d_trim
     if (check_limits(&tp, u, x[X_ALPHA], res->limit, sizeof res->limit)) {
         res->status = F16D_E_TRIM_LIMIT;
         return f16di_sim_fail(sim, res->status, "cannot trim at %.1f m, %.1f m/s: %s",
-                             req->altitude_m, req->airspeed_mps, res->limit);
+                              req->altitude_m, req->airspeed_mps, res->limit);
     }
     res->status = F16D_OK;
     memcpy(sim->x, x, sizeof sim->x);

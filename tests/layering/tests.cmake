@@ -10,3 +10,6 @@ if(F16D_NM)
                    $<TARGET_FILE:f16damage_static> $<TARGET_FILE:f16damage>)
   set_tests_properties(layering PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "layering: ok")
 endif()
+# The committed .clang-format holds for every C file (issue 11, part 5).
+add_test(NAME format COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(format PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -41,8 +41,10 @@ int main(int argc, char **argv)
         else if (argv[i][0] != '-' && !file)
             file = argv[i];
         else {
-            fprintf(stderr, "usage: %s [--memory B] [--instructions N] [--seed N] "
-                            "[--set k=v] [--scenario] FILE\n", argv[0]);
+            fprintf(stderr,
+                    "usage: %s [--memory B] [--instructions N] [--seed N] "
+                    "[--set k=v] [--scenario] FILE\n",
+                    argv[0]);
             return 2;
         }
     }

@@ -20,12 +20,12 @@
 
 static int failures;
 
-#define CHECK(cond, what)                                                       \
-    do {                                                                        \
-        if (!(cond)) {                                                          \
-            fprintf(stderr, "FAIL %s:%d: %s\n", __FILE__, __LINE__, (what));    \
-            failures++;                                                         \
-        }                                                                       \
+#define CHECK(cond, what)                                                                          \
+    do {                                                                                           \
+        if (!(cond)) {                                                                             \
+            fprintf(stderr, "FAIL %s:%d: %s\n", __FILE__, __LINE__, (what));                       \
+            failures++;                                                                            \
+        }                                                                                          \
     } while (0)
 
 static f16d_lua *g_eng;
@@ -56,14 +56,14 @@ static void interrupt_reports_the_time(void)
     unlink("int1.csv");
     unlink("int1.csv.incomplete");
     unlink("int1.json.incomplete");
-    f16d_status st = f16d_lua_load_string(
-        eng,
-        "local f16 = require 'f16damage'\n"
-        "local s = f16.sim{dt = 0.01}\n"
-        "s:trim{altitude_m = 3000, airspeed_mps = 150}\n"
-        "s:on_step(function(v) if v.t >= 1.234 then interrupt_now() end end)\n"
-        "s:run{until_s = 5, log = 'int1.csv'}\n",
-        "=interrupt_test");
+    f16d_status st =
+        f16d_lua_load_string(eng,
+                             "local f16 = require 'f16damage'\n"
+                             "local s = f16.sim{dt = 0.01}\n"
+                             "s:trim{altitude_m = 3000, airspeed_mps = 150}\n"
+                             "s:on_step(function(v) if v.t >= 1.234 then interrupt_now() end end)\n"
+                             "s:run{until_s = 5, log = 'int1.csv'}\n",
+                             "=interrupt_test");
     const char *msg = f16d_lua_errmsg(eng);
     CHECK(st == F16D_E_CALLBACK, "interrupted run fails with F16D_E_CALLBACK");
     CHECK(strstr(msg, "interrupted at t = 1.24 s") != NULL, msg);

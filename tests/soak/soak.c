@@ -84,8 +84,8 @@ static int soak_profiles(unsigned long n)
     f16d_trim_request req = {3000.0, 150.0, 0.0, 0.0, 0, 0};
     f16d_trim_result tr;
     f16d_sim_config_default(&cfg);
-    if (f16d_sim_new(&trim_sim, &cfg) != F16D_OK ||
-        f16d_sim_trim(trim_sim, &req, &tr) != F16D_OK || tr.status != F16D_OK) {
+    if (f16d_sim_new(&trim_sim, &cfg) != F16D_OK || f16d_sim_trim(trim_sim, &req, &tr) != F16D_OK ||
+        tr.status != F16D_OK) {
         fprintf(stderr, "soak: healthy trim failed: %s\n", f16d_sim_errmsg(trim_sim));
         f16d_sim_free(trim_sim);
         return 1;
@@ -131,9 +131,11 @@ static int soak_profiles(unsigned long n)
         } else if (st == F16D_E_DIVERGED || st == F16D_E_ENVELOPE) {
             /* Diagnosed: a message with the time, the last good state kept. */
             if (!msg || !strstr(msg, "t =") || !state_finite(&s) || !(t < SOAK_T_END_S)) {
-                fprintf(stderr, "soak: run %lu (seed %lu): %s stop not diagnosed: t = %g, "
-                        "finite state %d, message '%s'\n", i, (unsigned long)(SOAK_SEED + i),
-                        f16d_strerror(st), t, state_finite(&s), msg ? msg : "(null)");
+                fprintf(stderr,
+                        "soak: run %lu (seed %lu): %s stop not diagnosed: t = %g, "
+                        "finite state %d, message '%s'\n",
+                        i, (unsigned long)(SOAK_SEED + i), f16d_strerror(st), t, state_finite(&s),
+                        msg ? msg : "(null)");
                 failures++;
             }
             if (st == F16D_E_DIVERGED) {

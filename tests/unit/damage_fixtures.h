@@ -36,8 +36,8 @@ static inline f16d_event ev_loss(double t, const char *section, double f)
     return e;
 }
 
-static inline f16d_event ev_fail(double t, const char *surface, f16d_failure_mode mode,
-                                 double jam, double eta)
+static inline f16d_event ev_fail(double t, const char *surface, f16d_failure_mode mode, double jam,
+                                 double eta)
 {
     f16d_event e;
     memset(&e, 0, sizeof e);

@@ -28,8 +28,11 @@ static inline f16d_sim *untrimmed_level_sim(int fly_below_ground)
 {
     f16d_sim *sim = NULL;
     assert_int_equal(f16d_sim_new(&sim, NULL), F16D_OK);
-    f16d_state s = {.airspeed_mps = 150.0, .alpha_rad = 0.05, .theta_rad = 0.05,
-                    .altitude_m = 3000.0, .power_pct = 20.0};
+    f16d_state s = {.airspeed_mps = 150.0,
+                    .alpha_rad = 0.05,
+                    .theta_rad = 0.05,
+                    .altitude_m = 3000.0,
+                    .power_pct = 20.0};
     assert_int_equal(f16d_sim_set_state(sim, &s), F16D_OK);
     f16d_controls c = {.throttle = 0.3};
     assert_int_equal(f16d_sim_set_controls(sim, &c), F16D_OK);

@@ -144,13 +144,13 @@ static void wing_strike_should_build_a_roll_rate_in_both_variants(void **state)
     double p_seed = roll_rate_after(F16D_PHYSICS_SEED, "WING_STRIKE_LEFT_TIP", 13.0, &lo, &hi);
     print_message("seed: p(13 s) %+.4f rad/s, range [%+.4f, %+.4f]\n", p_seed, lo, hi);
     assert_true(p_seed > 0.02 && lo >= -1e-9);
-    double p_early = roll_rate_after(F16D_PHYSICS_CONSISTENT, "WING_STRIKE_LEFT_TIP", 10.3, NULL,
-                                     NULL);
+    double p_early =
+        roll_rate_after(F16D_PHYSICS_CONSISTENT, "WING_STRIKE_LEFT_TIP", 10.3, NULL, NULL);
     (void)roll_rate_after(F16D_PHYSICS_CONSISTENT, "WING_STRIKE_LEFT_TIP", 13.0, &lo, &hi);
-    print_message("consistent: p(10.3 s) %+.4f rad/s, range to 13 s [%+.4f, %+.4f]\n", p_early,
-                  lo, hi);
-    assert_true(p_early < -0.005);         /* rolls left first */
-    assert_true(fmax(-lo, hi) > 0.01);     /* a roll rate builds */
+    print_message("consistent: p(10.3 s) %+.4f rad/s, range to 13 s [%+.4f, %+.4f]\n", p_early, lo,
+                  hi);
+    assert_true(p_early < -0.005);     /* rolls left first */
+    assert_true(fmax(-lo, hi) > 0.01); /* a roll rate builds */
     /* and nothing before the strike */
     assert_true(fabs(roll_rate_after(F16D_PHYSICS_SEED, "WING_STRIKE_LEFT_TIP", 9.99, NULL, NULL)) <
                 1e-6);
@@ -297,11 +297,10 @@ static void observation_should_hold_state_losses_and_thrust(void **state)
     state_of(sim, &s);
     assert_true(obs[0] == s.airspeed_mps && obs[11] == s.altitude_m && obs[16] == s.rudder_rad);
     size_t right_mid = 0;
-    assert_int_equal(f16d_aircraft_section_index(f16d_damage_aircraft(dmg), "right_mid",
-                                                 &right_mid),
-                     F16D_OK);
+    assert_int_equal(
+        f16d_aircraft_section_index(f16d_damage_aircraft(dmg), "right_mid", &right_mid), F16D_OK);
     assert_true(obs[F16D_STATE_COUNT + right_mid] == 0.2); /* BIRDSTRIKE_COMPOUND */
-    assert_true(obs[n - 1] == 0.3);                         /* thrust factor */
+    assert_true(obs[n - 1] == 0.3);                        /* thrust factor */
     assert_int_equal(f16d_sim_observation(sim, obs, 20, &n), F16D_E_INVALID_ARG);
     assert_non_null(strstr(f16d_sim_errmsg(sim), "31 needed"));
     f16d_sim_free(sim);

@@ -5,8 +5,8 @@
  * vector layouts, scripted control logic (and clearing it), the
  * consistent variant's half-channel ailerons and surface effectiveness.
  */
-#include "damage_fixtures.h"
 #include "damage/damage_effects.h"
+#include "damage_fixtures.h"
 
 static const double U4[4] = {0.05, -0.04, 0.1, -0.2}; /* stab_l, stab_r, aileron, rudder */
 static const double U3[3] = {0.05, 0.1, -0.2};        /* stab, aileron, rudder */
@@ -89,9 +89,9 @@ static void legacy_three_vector(void **st)
     apply_now(d, ev_fail(1.0, "aileron_right", F16D_FAILURE_EFFICIENCY_LOSS, 0.0, 0.25));
     apply_now(d, ev_fail(1.0, "rudder", F16D_FAILURE_LOST, 0.0, 1.0));
     assert_int_equal(f16d_damage_map_controls(d, 0.0, U3, 3, u), F16D_OK);
-    assert_true(u[0] == 0.1);         /* jam after efficiency */
-    assert_true(u[1] == 0.25 * 0.1);  /* aileron index 1 */
-    assert_true(u[2] == 0.0);         /* rudder index 2 */
+    assert_true(u[0] == 0.1);        /* jam after efficiency */
+    assert_true(u[1] == 0.25 * 0.1); /* aileron index 1 */
+    assert_true(u[2] == 0.0);        /* rudder index 2 */
     f16d_damage_free(d);
 }
 

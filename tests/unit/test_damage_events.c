@@ -5,8 +5,8 @@
  * (a clear message naming the event and the value, state unchanged).
  * Times are multiples of 0.25 s so every window boundary is exact.
  */
-#include "damage_fixtures.h"
 #include "damage/damage_effects.h"
+#include "damage_fixtures.h"
 
 static int run_window(f16d_damage *d, double t0, double t1)
 {
@@ -259,8 +259,8 @@ static void bad_events_are_rejected_with_a_clear_message(void **st)
                     F16D_E_INVALID_ARG, "1.2");
     expect_rejected(ev_fail(1.0, "rudder", F16D_FAILURE_EFFICIENCY_LOSS, 0.0, (double)NAN),
                     F16D_E_INVALID_ARG, "nan");
-    expect_rejected(ev_fail(1.0, "rudder", (f16d_failure_mode)99, 0.0, 1.0),
-                    F16D_E_UNKNOWN_NAME, "99");
+    expect_rejected(ev_fail(1.0, "rudder", (f16d_failure_mode)99, 0.0, 1.0), F16D_E_UNKNOWN_NAME,
+                    "99");
     expect_rejected(ev_engine(1.0, 1.5, 0), F16D_E_INVALID_ARG, "1.5");
     e = ev_loss(1.0, "left_tip", 1.0);
     e.type = (f16d_event_type)42;

@@ -6,10 +6,9 @@
  */
 #include "damage_fixtures.h"
 
-static const char *const NAMES[13] = {"left_root",  "left_mid",     "left_tip",
-                                      "right_root", "right_mid",    "right_tip",
-                                      "stab_left",  "stab_right",   "vtail",
-                                      "rudder",     "aileron_left", "aileron_right",
+static const char *const NAMES[13] = {"left_root",    "left_mid",  "left_tip",     "right_root",
+                                      "right_mid",    "right_tip", "stab_left",    "stab_right",
+                                      "vtail",        "rudder",    "aileron_left", "aileron_right",
                                       "fuselage_main"};
 
 static void builtin_equals_the_data_file(void **st)
@@ -19,9 +18,9 @@ static void builtin_equals_the_data_file(void **st)
     size_t i;
     (void)st;
     assert_int_equal(f16d_aircraft_new_default(&a), F16D_OK);
-    assert_int_equal(f16d_aircraft_load_json(&b, F16D_SOURCE_DIR "/data/f16_sections.json", err,
-                                             sizeof err),
-                     F16D_OK);
+    assert_int_equal(
+        f16d_aircraft_load_json(&b, F16D_SOURCE_DIR "/data/f16_sections.json", err, sizeof err),
+        F16D_OK);
     assert_int_equal(f16d_aircraft_section_count(a), 13);
     assert_int_equal(f16d_aircraft_section_count(b), 13);
     for (i = 0; i < 13; i++) {
@@ -49,7 +48,8 @@ static void table_rows_and_balance(void **st)
     assert_string_equal(s.type, "wing");
     assert_string_equal(s.side, "left");
     assert_true(s.area_m2 == 3.65 && s.chord_m == 1.8 && s.mass_kg == 100.0);
-    assert_true(s.cg_m[1] == -4.3 && s.inertia_local_kgm2[2] == 500.0 && s.cl_alpha_per_rad == 3.40);
+    assert_true(s.cg_m[1] == -4.3 && s.inertia_local_kgm2[2] == 500.0 &&
+                s.cl_alpha_per_rad == 3.40);
     assert_int_equal(f16d_aircraft_section(a, 10, &s), F16D_OK);
     assert_string_equal(s.control, "aileron_left");
     assert_int_equal(f16d_aircraft_section(a, 12, &s), F16D_OK);
@@ -57,8 +57,9 @@ static void table_rows_and_balance(void **st)
     /* m_b = M0 - (2 (280 + 180 + 100 + 90 + 18) + 110 + 25) = M0 - 1471 */
     assert_close(s.mass_kg, M0 - 1471.0, 1e-14);
     /* x_b = -sum m x / m_b = -(2 (140 + 36 - 10 - 405 - 3.6) - 462 - 120) / m_b */
-    assert_close(s.cg_m[0], -(2.0 * (140.0 + 36.0 - 10.0 - 405.0 - 3.6) - 462.0 - 120.0) /
-                                (M0 - 1471.0), 1e-12);
+    assert_close(s.cg_m[0],
+                 -(2.0 * (140.0 + 36.0 - 10.0 - 405.0 - 3.6) - 462.0 - 120.0) / (M0 - 1471.0),
+                 1e-12);
     assert_true(s.cg_m[1] == 0.0); /* mirrored sections cancel exactly */
     assert_true(s.inertia_local_kgm2[0] > 0.0 && s.inertia_local_kgm2[1] > 0.0);
     assert_int_equal(f16d_aircraft_section(a, 13, &s), F16D_E_INVALID_ARG);
@@ -67,14 +68,18 @@ static void table_rows_and_balance(void **st)
 }
 
 /* A small valid geometry; tests break one thing at a time. */
-static const char BASE_JSON[] =
-    "{\"aircraft\": \"test\", \"sections\": [\n"
-    " {\"name\": \"w1\", \"type\": \"wing\", \"side\": \"left\", \"area_m2\": 2.0, \"chord_m\": 1.0,\n"
-    "  \"mass_kg\": 50.0, \"cg_m\": [0.0, -1.0, 0.0], \"inertia_local_kgm2\": {\"xx\": 1, \"yy\": 2, \"zz\": 3},\n"
-    "  \"cl_alpha_per_rad\": 1.0, \"cd0\": 0.01, \"x_arm_m\": 0.0},\n"
-    " {\"name\": \"w2\", \"type\": \"wing\", \"side\": \"right\", \"area_m2\": 2.0, \"chord_m\": 1.0,\n"
-    "  \"mass_kg\": 50.0, \"cg_m\": [0.0, 1.0, 0.0], \"inertia_local_kgm2\": {\"xx\": 1, \"yy\": 2, \"zz\": 3},\n"
-    "  \"cl_alpha_per_rad\": 1.0, \"cd0\": 0.01, \"x_arm_m\": 0.0, \"control\": \"aileron_right\"}]}";
+static const char BASE_JSON[] = "{\"aircraft\": \"test\", \"sections\": [\n"
+                                " {\"name\": \"w1\", \"type\": \"wing\", \"side\": \"left\", "
+                                "\"area_m2\": 2.0, \"chord_m\": 1.0,\n"
+                                "  \"mass_kg\": 50.0, \"cg_m\": [0.0, -1.0, 0.0], "
+                                "\"inertia_local_kgm2\": {\"xx\": 1, \"yy\": 2, \"zz\": 3},\n"
+                                "  \"cl_alpha_per_rad\": 1.0, \"cd0\": 0.01, \"x_arm_m\": 0.0},\n"
+                                " {\"name\": \"w2\", \"type\": \"wing\", \"side\": \"right\", "
+                                "\"area_m2\": 2.0, \"chord_m\": 1.0,\n"
+                                "  \"mass_kg\": 50.0, \"cg_m\": [0.0, 1.0, 0.0], "
+                                "\"inertia_local_kgm2\": {\"xx\": 1, \"yy\": 2, \"zz\": 3},\n"
+                                "  \"cl_alpha_per_rad\": 1.0, \"cd0\": 0.01, \"x_arm_m\": 0.0, "
+                                "\"control\": \"aileron_right\"}]}";
 
 /* BASE_JSON with the first occurrence of `from` replaced by `to`. */
 static f16d_status parse_variant(const char *from, const char *to, char *err, size_t n)
@@ -111,9 +116,9 @@ static void any_aircraft_without_base(void **st)
     f16d_damage *d = NULL;
     f16d_mass_properties mp;
     (void)st;
-    assert_int_equal(f16d_aircraft_parse_json(&a, BASE_JSON, sizeof BASE_JSON - 1, "geom.json",
-                                              err, sizeof err),
-                     F16D_OK);
+    assert_int_equal(
+        f16d_aircraft_parse_json(&a, BASE_JSON, sizeof BASE_JSON - 1, "geom.json", err, sizeof err),
+        F16D_OK);
     assert_int_equal(f16d_damage_new(&d, a), F16D_OK);
     assert_int_equal(f16d_damage_mass_properties(d, &mp), F16D_OK);
     /* No base block: the sections are the aircraft. Jxx = 2 (1 + 50 * 1^2) */
@@ -144,15 +149,15 @@ static void validation_errors_name_section_and_field(void **st)
     expect_error("\"cg_m\": [0.0, -1.0, 0.0]", "\"cg_m\": [0.0, -1.0]", "'cg_m'", "3 numbers");
     expect_error("{\"xx\": 1, \"yy\": 2, \"zz\": 3}", "{\"xx\": 1, \"yy\": 2, \"zz\": 30}",
                  "inertia_local_kgm2", "triangle");
-    expect_error("\"cg_m\": [0.0, -1.0, 0.0]", "\"cg_m\": [0.0, 1.0, 0.0]", "'cg_m'",
-                 "wrong side");
+    expect_error("\"cg_m\": [0.0, -1.0, 0.0]", "\"cg_m\": [0.0, 1.0, 0.0]", "'cg_m'", "wrong side");
 }
 
 static void unphysical_balance_is_rejected(void **st)
 {
-    static const char bal[] = "\"control\": \"aileron_right\"}, {\"name\": \"body\", \"type\": "
-                              "\"fuselage\", \"side\": \"center\", \"area_m2\": 0, \"chord_m\": 0, "
-                              "\"balance\": true, \"cl_alpha_per_rad\": 0, \"cd0\": 0, \"x_arm_m\": 0}";
+    static const char bal[] =
+        "\"control\": \"aileron_right\"}, {\"name\": \"body\", \"type\": "
+        "\"fuselage\", \"side\": \"center\", \"area_m2\": 0, \"chord_m\": 0, "
+        "\"balance\": true, \"cl_alpha_per_rad\": 0, \"cd0\": 0, \"x_arm_m\": 0}";
     char buf[4096], err[512] = "";
     f16d_aircraft *a = NULL;
     const char *base_ok = "{\"base\": {\"mass_kg\": 1000, \"inertia_kgm2\": {\"xx\": 500, \"yy\": "
@@ -173,15 +178,15 @@ static void unphysical_balance_is_rejected(void **st)
         err[0] = '\0';
         a = NULL;
         if (i == 0) {
-            assert_int_equal(f16d_aircraft_parse_json(&a, buf, strlen(buf), "geom.json", err,
-                                                      sizeof err),
-                             F16D_OK);
+            assert_int_equal(
+                f16d_aircraft_parse_json(&a, buf, strlen(buf), "geom.json", err, sizeof err),
+                F16D_OK);
             f16d_aircraft_free(a);
             continue;
         }
-        assert_int_equal(f16d_aircraft_parse_json(&a, buf, strlen(buf), "geom.json", err,
-                                                  sizeof err),
-                         F16D_E_PARSE);
+        assert_int_equal(
+            f16d_aircraft_parse_json(&a, buf, strlen(buf), "geom.json", err, sizeof err),
+            F16D_E_PARSE);
         print_message("    %s\n", err);
         assert_non_null(strstr(err, "section 'body'"));
         assert_non_null(strstr(err, "unphysical balance"));

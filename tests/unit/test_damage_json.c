@@ -5,15 +5,17 @@
  */
 #include <stdlib.h>
 
-#include "damage_fixtures.h"
 #include "damage/damage_effects.h"
+#include "damage_fixtures.h"
 
 static const char ANCHOR[] =
     "{\"events\": [\n"
     "  {\"trigger_time\": 10.0, \"event_type\": \"section_loss\",\n"
-    "   \"payload\": {\"section\": \"left_tip\", \"loss_fraction\": 1.0}, \"label\": \"left_tip_total_loss\"},\n"
+    "   \"payload\": {\"section\": \"left_tip\", \"loss_fraction\": 1.0}, \"label\": "
+    "\"left_tip_total_loss\"},\n"
     "  {\"trigger_time\": 5.0, \"event_type\": \"control_failure\",\n"
-    "   \"payload\": {\"surface\": \"stab_left\", \"mode\": \"jam\", \"jam_position_rad\": 0.1745, \"efficiency\": 1.0},\n"
+    "   \"payload\": {\"surface\": \"stab_left\", \"mode\": \"jam\", \"jam_position_rad\": 0.1745, "
+    "\"efficiency\": 1.0},\n"
     "   \"label\": \"stab_jam\"},\n"
     "  {\"trigger_time\": 6.5, \"event_type\": \"engine_failure\",\n"
     "   \"payload\": {\"thrust_factor\": 0.3, \"hard_failure\": false}, \"label\": \"engine\"},\n"
@@ -107,8 +109,7 @@ static void save_is_atomic_and_reports_the_path(void **st)
     f16d_damage_free(d);
 }
 
-static void expect_profile_error(const char *json, f16d_status want, const char *a,
-                                 const char *b)
+static void expect_profile_error(const char *json, f16d_status want, const char *a, const char *b)
 {
     f16d_damage *d = new_damage();
     const char *msg;
@@ -125,43 +126,44 @@ static void expect_profile_error(const char *json, f16d_status want, const char 
     f16d_damage_free(d);
 }
 
-#define EV(t, type, payload) \
-    "{\"events\": [{\"trigger_time\": " t ", \"event_type\": \"" type "\", \"payload\": " payload \
+#define EV(t, type, payload)                                                                       \
+    "{\"events\": [{\"trigger_time\": " t ", \"event_type\": \"" type "\", \"payload\": " payload  \
     ", \"label\": \"ev1\"}]}"
 
 static void bad_profiles_keep_the_previous_one(void **st)
 {
     (void)st;
-    expect_profile_error("{\"events\": [\n{\"trigger_time\": 1,\n  oops}]}", F16D_E_PARSE, ":3:",
-                         "syntax");
+    expect_profile_error("{\"events\": [\n{\"trigger_time\": 1,\n  oops}]}", F16D_E_PARSE,
+                         ":3:", "syntax");
     expect_profile_error(EV("1", "wing_fall", "{}"), F16D_E_UNKNOWN_NAME, "ev1", "'wing_fall'");
-    expect_profile_error(EV("1", "control_failure",
-                            "{\"surface\": \"rudder\", \"mode\": \"stuck\"}"),
-                         F16D_E_UNKNOWN_NAME, "ev1", "'stuck'");
+    expect_profile_error(
+        EV("1", "control_failure", "{\"surface\": \"rudder\", \"mode\": \"stuck\"}"),
+        F16D_E_UNKNOWN_NAME, "ev1", "'stuck'");
     expect_profile_error(EV("1", "section_loss", "{\"section\": \"nose\", \"loss_fraction\": 1}"),
                          F16D_E_UNKNOWN_NAME, "ev1", "'nose'");
-    expect_profile_error(EV("1", "section_loss",
-                            "{\"section\": \"left_tip\", \"loss_fraction\": 1.5}"),
-                         F16D_E_INVALID_ARG, "ev1", "1.5");
-    expect_profile_error(EV("-2", "section_loss",
-                            "{\"section\": \"left_tip\", \"loss_fraction\": 1}"),
-                         F16D_E_INVALID_ARG, "ev1", "-2");
+    expect_profile_error(
+        EV("1", "section_loss", "{\"section\": \"left_tip\", \"loss_fraction\": 1.5}"),
+        F16D_E_INVALID_ARG, "ev1", "1.5");
+    expect_profile_error(
+        EV("-2", "section_loss", "{\"section\": \"left_tip\", \"loss_fraction\": 1}"),
+        F16D_E_INVALID_ARG, "ev1", "-2");
     expect_profile_error(EV("1", "control_failure",
                             "{\"surface\": \"rudder\", \"mode\": \"efficiency_loss\", "
                             "\"efficiency\": 2}"),
                          F16D_E_INVALID_ARG, "ev1", "efficiency 2");
     expect_profile_error(EV("1", "section_loss", "{\"section\": \"left_tip\"}"), F16D_E_PARSE,
                          "ev1", "'loss_fraction' is missing");
-    expect_profile_error(EV("1", "section_loss",
-                            "{\"section\": \"left_tip\", \"loss_fraction\": 1, \"lossy\": 1}"),
-                         F16D_E_PARSE, "ev1", "unknown field 'lossy'");
+    expect_profile_error(
+        EV("1", "section_loss", "{\"section\": \"left_tip\", \"loss_fraction\": 1, \"lossy\": 1}"),
+        F16D_E_PARSE, "ev1", "unknown field 'lossy'");
     expect_profile_error("{\"evts\": []}", F16D_E_PARSE, "events", NULL);
     /* a semantic error is located at its event object: line 3, column 3 */
-    expect_profile_error("{\"events\": [\n  {\"trigger_time\": 1, \"event_type\": \"engine_failure\", "
-                         "\"payload\": {\"thrust_factor\": 0.5}},\n"
-                         "  {\"trigger_time\": 2, \"event_type\": \"section_loss\", \"payload\": "
-                         "{\"section\": \"nose\", \"loss_fraction\": 1}}]}",
-                         F16D_E_UNKNOWN_NAME, "bad.json:3:3: event #1", "'nose'");
+    expect_profile_error(
+        "{\"events\": [\n  {\"trigger_time\": 1, \"event_type\": \"engine_failure\", "
+        "\"payload\": {\"thrust_factor\": 0.5}},\n"
+        "  {\"trigger_time\": 2, \"event_type\": \"section_loss\", \"payload\": "
+        "{\"section\": \"nose\", \"loss_fraction\": 1}}]}",
+        F16D_E_UNKNOWN_NAME, "bad.json:3:3: event #1", "'nose'");
 }
 
 static void snapshot_round_trip(void **st)
@@ -214,8 +216,7 @@ static void bad_snapshot_leaves_state_untouched(void **st)
     apply_now(d, ev_loss(1.0, "right_mid", 0.2));
     assert_int_equal(f16d_damage_snapshot_json(d, &s1), F16D_OK);
     for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        assert_int_not_equal(f16d_damage_restore_json(d, bad[i], strlen(bad[i]), "snap"),
-                             F16D_OK);
+        assert_int_not_equal(f16d_damage_restore_json(d, bad[i], strlen(bad[i]), "snap"), F16D_OK);
         print_message("    %s\n", f16d_damage_errmsg(d));
         assert_non_null(strstr(f16d_damage_errmsg(d), "snap"));
     }

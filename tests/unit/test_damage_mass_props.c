@@ -227,7 +227,7 @@ static void whole_left_wing_lost(void **st)
 
 static void all_wings_lost_gives_zero_geometry_without_nan(void **st)
 {
-    static const char *const wings[] = {"left_root", "left_mid", "left_tip",
+    static const char *const wings[] = {"left_root",  "left_mid",  "left_tip",
                                         "right_root", "right_mid", "right_tip"};
     f16d_damage *d = new_damage();
     f16d_geometry g;
@@ -243,7 +243,8 @@ static void all_wings_lost_gives_zero_geometry_without_nan(void **st)
     assert_true(g.S_m2 == 0.0 && g.b_m == 0.0 && g.cbar_m == 0.0);
     assert_int_equal(f16d_damage_deltas(d, 0.1, 0.1, &dl), F16D_OK);
     assert_true(isfinite(dl.Cy) && isfinite(dl.Cx) && isfinite(dl.Mx) && isfinite(dl.My));
-    /* Cy = -0.1 * sum Cla A / S_base over all six wings = -0.1 * 2 (5.20*5.85 + 4.00*4.45 + 3.40*3.65) / 27.9 */
+    /* Cy = -0.1 * sum Cla A / S_base over all six wings = -0.1 * 2 (5.20*5.85 + 4.00*4.45
+     * + 3.40*3.65) / 27.9 */
     assert_close(dl.Cy, -0.1 * 2.0 * (5.20 * 5.85 + 4.00 * 4.45 + 3.40 * 3.65) / 27.9, 1e-13);
     assert_true(dl.Mx == 0.0); /* symmetric */
     assert_int_equal(f16d_damage_mass_properties(d, &mp), F16D_OK);

@@ -32,7 +32,8 @@ static void c_run(int with_controller)
     rq.altitude_m = 3000.0;
     rq.airspeed_mps = 150.0;
     assert_int_equal(f16d_sim_trim(sim, &rq, &res), F16D_OK);
-    assert_int_equal(f16d_damage_load_preset(f16d_sim_damage(sim), "WING_STRIKE_LEFT_TIP"), F16D_OK);
+    assert_int_equal(f16d_damage_load_preset(f16d_sim_damage(sim), "WING_STRIKE_LEFT_TIP"),
+                     F16D_OK);
     for (int k = 0; k <= N_STEPS; k++) {
         if (k % EVERY == 0) {
             f16d_state st;

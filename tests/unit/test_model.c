@@ -21,8 +21,9 @@
 static void check_case(double *x, double *u)
 {
     const double d2r = F16D_RAD_PER_DEG;
-    double xc[X_COUNT] = {500.0, 0.5, -0.2, -1.0, 1.0, -1.0, 0.7, -0.8, 0.9, 1000.0, 900.0,
-                          10000.0, 90.0, 20.0 * d2r, 20.0 * d2r, -15.0 * d2r, -20.0 * d2r};
+    double xc[X_COUNT] = {500.0, 0.5,        -0.2,       -1.0,        1.0,        -1.0,
+                          0.7,   -0.8,       0.9,        1000.0,      900.0,      10000.0,
+                          90.0,  20.0 * d2r, 20.0 * d2r, -15.0 * d2r, -20.0 * d2r};
     memcpy(x, xc, sizeof xc);
     u[U_THROTTLE] = 0.9;
     u[U_STAB_L] = u[U_STAB_R] = 20.0 * d2r;
@@ -49,7 +50,7 @@ static void tables_should_match_reference_intermediates(void **state)
     assert_close_abs(f16di_dndr(a, b), -0.0289987, 0.0, h7);
     double d[9];
     f16di_damp(a, d);
-    const double dref[9] = {1.648732, 0.561065, 0.543665, -28.783662, 0.614287,
+    const double dref[9] = {1.648732,  0.561065,  0.543665,  -28.783662, 0.614287,
                             -0.247307, -6.145916, -0.591485, 0.135408};
     for (int i = 0; i < 9; i++) /* printed with 6 decimals */
         assert_close_abs(d[i], dref[i], 0.0, h6);
@@ -102,7 +103,7 @@ static void check_case_derivatives_should_match_the_book(void **state)
     check_case(x, u);
     f16d_plant_out out;
     f16di_plant_rhs(&p, x, u, 1, xd, &out);
-    const double book[13] = {-75.23724, -0.8813491, -0.4759990, 2.505734, 0.3250820,
+    const double book[13] = {-75.23724, -0.8813491, -0.4759990, 2.505734,  0.3250820,
                              2.145926,  12.62679,   0.9649671,  0.5809759, 342.4439,
                              -266.7707, 248.1241,   -58.690};
     for (int i = 0; i < 13; i++) {
@@ -148,8 +149,8 @@ static void differential_stab_should_roll_right_for_left_down(void **state)
     assert_close(f16di_cl_dstab_per_rad, 0.0730, 2e-3);
     f16d_plant p;
     f16di_plant_init(&p, 0.35);
-    double x[X_COUNT] = {500.0, 0.05, 0.0, 0, 0.05, 0, 0, 0, 0, 0, 0, 10000.0, 50.0,
-                         0.05, -0.05, 0, 0};
+    double x[X_COUNT] = {500.0, 0.05, 0.0,     0,    0.05, 0,     0, 0, 0,
+                         0,     0,    10000.0, 50.0, 0.05, -0.05, 0, 0};
     double u[U_COUNT] = {0.5, 0.05, -0.05, 0, 0};
     double xd[X_COUNT];
     f16d_plant_out o1, o0;
@@ -169,8 +170,8 @@ static void actuator_should_respect_rate_and_position_limits(void **state)
     double u[U_COUNT] = {0.5, 1.0, 0.001, 1.0, -1.0};
     double xd[X_COUNT];
     f16di_plant_rhs(&p, x, u, 0, xd, NULL);
-    assert_close(xd[X_STAB_L], 60.0 * F16D_RAD_PER_DEG, 1e-12);  /* rate limit 60 deg/s */
-    assert_close(xd[X_STAB_R], 20.2 * 0.001, 1e-12);             /* linear lag */
+    assert_close(xd[X_STAB_L], 60.0 * F16D_RAD_PER_DEG, 1e-12); /* rate limit 60 deg/s */
+    assert_close(xd[X_STAB_R], 20.2 * 0.001, 1e-12);            /* linear lag */
     assert_close(xd[X_AIL], 80.0 * F16D_RAD_PER_DEG, 1e-12);
     assert_close(xd[X_RUD], -120.0 * F16D_RAD_PER_DEG, 1e-12);
     x[X_STAB_L] = 24.9 * F16D_RAD_PER_DEG; /* near the 25 deg stop: lag to the limit */

@@ -257,7 +257,8 @@ static void csv_should_quote_and_round_trip(void **state)
     f16di_csv *csv = NULL;
     char err[256];
     remove(path_of("q.csv")); /* from an earlier run of the test */
-    assert_int_equal(f16di_csv_open(&csv, NULL, path_of("q.csv"), cols, 4, err, sizeof err), F16D_OK);
+    assert_int_equal(f16di_csv_open(&csv, NULL, path_of("q.csv"), cols, 4, err, sizeof err),
+                     F16D_OK);
     assert_false(exists("q.csv")); /* nothing under the final name before commit */
     assert_int_equal(f16di_csv_row(csv, v), F16D_OK);
     assert_int_equal(f16di_csv_commit(csv, err, sizeof err), F16D_OK);

@@ -26,21 +26,19 @@ static void check_case_should_match_the_book_in_si(void **state)
     (void)state;
     f16d_sim *sim = new_sim();
     assert_int_equal(f16d_sim_set_xcg(sim, 0.40), F16D_OK);
-    f16d_state s = {500 * FT, 0.5, -0.2, -1, 1, -1, 0.7, -0.8, 0.9, 1000 * FT, 900 * FT,
-                    10000 * FT, 90, 0, 0, 0, 0};
+    f16d_state s = {500 * FT,  0.5,      -0.2,       -1, 1, -1, 0.7, -0.8, 0.9,
+                    1000 * FT, 900 * FT, 10000 * FT, 90, 0, 0,  0,   0};
     f16d_controls c = {0.9, 20 * D2R, 20 * D2R, -15 * D2R, -20 * D2R};
     f16d_state xd;
     f16d_outputs out;
     assert_int_equal(f16d_sim_derivatives(sim, &s, &c, 1, &xd, &out), F16D_OK);
-    const double got[13] = {xd.airspeed_mps, xd.alpha_rad, xd.beta_rad, xd.phi_rad,
-                            xd.theta_rad,    xd.psi_rad,   xd.p_rps,    xd.q_rps,
-                            xd.r_rps,        xd.north_m,   xd.east_m,   xd.altitude_m,
-                            xd.power_pct};
+    const double got[13] = {xd.airspeed_mps, xd.alpha_rad,  xd.beta_rad, xd.phi_rad, xd.theta_rad,
+                            xd.psi_rad,      xd.p_rps,      xd.q_rps,    xd.r_rps,   xd.north_m,
+                            xd.east_m,       xd.altitude_m, xd.power_pct};
     /* published values; lengths in ft converted with 1 ft = 0.3048 m */
-    const double book[13] = {-75.23724 * FT, -0.8813491, -0.4759990, 2.505734,
-                             0.3250820,      2.145926,   12.62679,   0.9649671,
-                             0.5809759,      342.4439 * FT, -266.7707 * FT, 248.1241 * FT,
-                             -58.690};
+    const double book[13] = {-75.23724 * FT, -0.8813491,    -0.4759990, 2.505734,  0.3250820,
+                             2.145926,       12.62679,      0.9649671,  0.5809759, 342.4439 * FT,
+                             -266.7707 * FT, 248.1241 * FT, -58.690};
     for (int i = 0; i < 13; i++)
         assert_close(got[i], book[i], (i >= 6 && i <= 8) ? 5e-4 : 1e-4);
     /* thrust 15912.065 lbf (REFERENCE-checkcase.md) in N */

@@ -11,24 +11,26 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
+
+/* cmocka.h needs the four headers above first (its own documented order). */
 #include <cmocka.h>
 
 /* |actual - expected| <= rel * |expected| + abs_floor, with a message. */
 static inline void f16d_assert_close_impl(double actual, double expected, double rel,
-                                          double abs_floor, const char *what,
-                                          const char *file, int line)
+                                          double abs_floor, const char *what, const char *file,
+                                          int line)
 {
     double tol = rel * fabs(expected) + abs_floor;
     if (!(fabs(actual - expected) <= tol)) {
-        print_error("%s: got %.12g, expected %.12g (tolerance %.3g, rel err %.3g)\n", what,
-                    actual, expected, tol,
+        print_error("%s: got %.12g, expected %.12g (tolerance %.3g, rel err %.3g)\n", what, actual,
+                    expected, tol,
                     expected != 0.0 ? fabs(actual - expected) / fabs(expected) : fabs(actual));
         _fail(file, line);
     }
 }
-#define assert_close(actual, expected, rel) \
+#define assert_close(actual, expected, rel)                                                        \
     f16d_assert_close_impl((actual), (expected), (rel), 0.0, #actual, __FILE__, __LINE__)
-#define assert_close_abs(actual, expected, rel, abs_floor) \
+#define assert_close_abs(actual, expected, rel, abs_floor)                                         \
     f16d_assert_close_impl((actual), (expected), (rel), (abs_floor), #actual, __FILE__, __LINE__)
 
 #endif
