@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/analysis_json.h"
 #include "cli/cli.h"
 #include "cli/damage_arg.h"
 #include "cli/options.h"
@@ -17,20 +18,6 @@
 static double z(double v)
 {
     return v == 0.0 ? 0.0 : v;
-}
-
-static const char *trim_status_name(f16d_status st)
-{
-    switch (st) {
-    case F16D_OK:
-        return "ok";
-    case F16D_E_TRIM_NO_CONVERGENCE:
-        return "no_convergence";
-    case F16D_E_TRIM_LIMIT:
-        return "limit";
-    default:
-        return "error";
-    }
 }
 
 int cli_trim(int argc, char **argv)
@@ -132,7 +119,7 @@ int cli_trim(int argc, char **argv)
         cJSON_AddNumberToObject(o, "r_rps", z(s->r_rps));
         cJSON_AddNumberToObject(o, "power_pct", z(s->power_pct));
         cJSON_AddNumberToObject(o, "residual", z(res.residual));
-        cJSON_AddStringToObject(o, "status", trim_status_name(st));
+        cJSON_AddStringToObject(o, "status", f16di_trim_status_name(st));
         cJSON_AddStringToObject(o, "physics",
                                 cfg.physics == F16D_PHYSICS_CONSISTENT ? "consistent" : "seed");
         if (split_stab) {
@@ -163,7 +150,7 @@ int cli_trim(int argc, char **argv)
         printf("  %-14s %.9g\n", "r_rps", z(s->r_rps));
         printf("  %-14s %.9g\n", "power_pct", z(s->power_pct));
         printf("  %-14s %.3g\n", "residual", res.residual);
-        printf("  %-14s %s%s%s\n", "status", trim_status_name(st), res.limit[0] ? ": " : "",
+        printf("  %-14s %s%s%s\n", "status", f16di_trim_status_name(st), res.limit[0] ? ": " : "",
                res.limit);
     }
     if (st != F16D_OK) {
