@@ -18,14 +18,17 @@ for _, k in ipairs(fields) do known[k] = true end
 -- Raises a bad-input error about field k of the scenario table t: at the
 -- line that writes the field when it can be found in the scenario file
 -- (`return f16damage.scenario{...}` is a tail call, so no stack frame
--- holds the line), else where setup is defined.
+-- holds the line), else where setup is defined. Without a setup function
+-- the scenario file the engine loaded is searched.
 local function field_error(t, k, msg)
   local where = ""
-  if type(t.setup) == "function" then
-    local line = type(k) == "string" and internal.field_line(t.setup, k)
-    local src = internal.where(t.setup)
-    if line then where = src:gsub(":%d+$", "") .. ":" .. line .. ": "
-    elseif src ~= "?" then where = src .. ": (the scenario's setup) " end
+  local fn = type(t.setup) == "function" and t.setup or nil
+  local line, file
+  if type(k) == "string" then line, file = internal.field_line(fn, k) end
+  if line then
+    where = (fn and internal.where(fn):gsub(":%d+$", "") or file) .. ":" .. line .. ": "
+  elseif fn and internal.where(fn) ~= "?" then
+    where = internal.where(fn) .. ": (the scenario's setup) "
   end
   internal.input_error(0, where .. "scenario: " .. msg)
 end

@@ -171,19 +171,24 @@ static int assigns(const char *line, const char *key, size_t klen)
 }
 
 /* internal.field_line(fn, key) -> the first line of fn's source file that
- * assigns the field `key`, or nil: a scenario table's misspelt field is
+ * assigns the field `key` and that file's name, or nil (fn nil: the
+ * scenario file the engine loaded): a scenario table's misspelt field is
  * reported at its line, which a tail call (return f16damage.scenario{...})
  * leaves nowhere else. Only the scenario file the engine loaded is read. */
 static int l_field_line(lua_State *L)
 {
     lua_Debug ar;
-    luaL_checktype(L, 1, LUA_TFUNCTION);
+    int any = lua_isnil(L, 1); /* nil: the scenario file itself */
+    if (!any)
+        luaL_checktype(L, 1, LUA_TFUNCTION);
     size_t klen;
     const char *key = luaL_checklstring(L, 2, &klen);
     const l_ctx *c = f16di_lua_ctx(L);
+    if (!c->script_path || klen == 0)
+        return 0;
     lua_pushvalue(L, 1);
-    if (!c->script_path || klen == 0 || !lua_getinfo(L, ">S", &ar) || ar.source[0] != '@' ||
-        strcmp(ar.source + 1, c->script_path) != 0)
+    if (!any && (!lua_getinfo(L, ">S", &ar) || ar.source[0] != '@' ||
+                 strcmp(ar.source + 1, c->script_path) != 0))
         return 0;
     /* Through the one regular-file reader: the file may have been replaced
      * (by a FIFO, say) since it was loaded. */
@@ -205,7 +210,8 @@ static int l_field_line(lua_State *L)
     if (!found)
         return 0;
     lua_pushinteger(L, n);
-    return 1;
+    lua_pushstring(L, c->script_path);
+    return 2;
 }
 
 /* internal.built(t, where): f16damage.scenario made t (at where); false

@@ -81,6 +81,16 @@ LUA
 expect_rc 2 "$F16DAMAGE" run "$D/field.lua" --out "$WORK/o"
 has "$WORK/err" "field.lua:4: scenario: unknown field 'untill_s' ("
 has "$WORK/err" "did you mean 'until_s'?)"
+# the same without a setup function: the scenario file itself is searched
+cat > "$D/field_nosetup.lua" <<'LUA'
+local f16 = require "f16damage"
+return f16.scenario {
+  name = "typo",
+  untill_s = 5,
+}
+LUA
+expect_rc 2 "$F16DAMAGE" run "$D/field_nosetup.lua" --out "$WORK/o"
+has "$WORK/err" "field_nosetup.lua:4: scenario: unknown field 'untill_s' ("
 cat > "$D/prop.lua" <<'LUA'
 local f16 = require "f16damage"
 local X = f16.expect
