@@ -467,6 +467,12 @@ static void apply_commands(lua_State *L, l_sim *s, callbacks_part *p, int t, int
     int own = keys_idx == 0;
     if (own)
         keys_idx = f16di_lua_callbacks_push_keys(L, s);
+    /* The keys are short strings, which Lua interns: equal names are one
+     * object, so their text pointers compare (a longer key cannot be a
+     * command anyway). */
+    const char *names[F16DI_LUA_CMD_KEYS];
+    for (int i = 0; i < F16DI_LUA_CMD_KEYS; i++)
+        names[i] = lua_tostring(L, keys_idx + i);
     lua_pushnil(L);
     while (lua_next(L, t)) {
         int k = -1;
@@ -474,8 +480,9 @@ static void apply_commands(lua_State *L, l_sim *s, callbacks_part *p, int t, int
             f16di_lua_callback_error(L, p->on_step_ref,
                                      "on_step: commands must be named, got a %s key",
                                      luaL_typename(L, -2));
+        const char *key = lua_tostring(L, -2); /* a string key: no conversion */
         for (int i = 0; i < F16DI_LUA_CMD_KEYS && k < 0; i++)
-            if (lua_rawequal(L, -2, keys_idx + i)) /* interned: a pointer compare */
+            if (key == names[i])
                 k = i;
         if (k < 0)
             f16di_lua_callback_error(L, p->on_step_ref,
