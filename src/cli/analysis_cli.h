@@ -1,7 +1,7 @@
 /*
- * analysis_cli.h — what `f16damage linearize` and `f16damage analyze`
+ * analysis_cli.h — what `f16damage trim`, `linearize` and `analyze`
  * share: building the sim from --xcg, --physics and --damage (the whole
- * profile applied, as `trim` does).
+ * profile applied), the mode table, the physics names.
  */
 #ifndef F16D_CLI_ANALYSIS_H
 #define F16D_CLI_ANALYSIS_H

@@ -10,8 +10,8 @@
 #include <string.h>
 
 #include "analysis/analysis_json.h"
+#include "cli/analysis_cli.h"
 #include "cli/cli.h"
-#include "cli/damage_arg.h"
 #include "cli/options.h"
 
 /* Folds -0 to 0 so outputs do not show "-0" for an exactly zero rate. */
@@ -23,13 +23,12 @@ static double z(double v)
 int cli_trim(int argc, char **argv)
 {
     double alt = 0, vt = 0, xcg = 0.35, gamma = 0, turn = 0;
-    int alt_seen = 0, vt_seen = 0, xcg_seen = 0, json = 0, free_bank = 0, split_stab = 0;
+    int alt_seen = 0, vt_seen = 0, json = 0, free_bank = 0, split_stab = 0;
     const char *damage = NULL, *physics = NULL;
     const cli_opt opts[] = {
         {"--altitude-m", CLI_OPT_NUMBER, "A", "altitude (m), required", &alt, &alt_seen},
         {"--airspeed-mps", CLI_OPT_NUMBER, "V", "true airspeed (m/s), required", &vt, &vt_seen},
-        {"--xcg", CLI_OPT_NUMBER, "X", "CG position, fraction of cbar (default 0.35)", &xcg,
-         &xcg_seen},
+        {"--xcg", CLI_OPT_NUMBER, "X", "CG position, fraction of cbar (default 0.35)", &xcg, NULL},
         {"--gamma-rad", CLI_OPT_NUMBER, "G", "flight-path angle (rad, default 0)", &gamma, NULL},
         {"--turn-rate-rps", CLI_OPT_NUMBER, "R",
          "steady coordinated turn rate (rad/s, default 0: wings level)", &turn, NULL},
@@ -65,35 +64,14 @@ int cli_trim(int argc, char **argv)
         return CLI_USAGE;
     }
 
-    f16d_sim_config cfg;
-    f16d_sim_config_default(&cfg);
-    if (xcg_seen)
-        cfg.xcg = xcg;
-    if ((rc = cli_physics_arg("trim", physics, &cfg.physics)) != CLI_OK)
-        return rc;
     f16d_sim *sim = NULL;
-    f16d_status st = f16d_sim_new(&sim, &cfg);
-    if (st != F16D_OK) {
-        /* The only input that reaches f16d_sim_new is --xcg. */
-        cli_error("trim", "--xcg %g: %s", xcg, f16d_strerror(st));
-        return cli_exit_for_status(st);
-    }
-    if (damage) {
-        f16d_damage *dmg = f16d_sim_damage(sim);
-        rc = cli_load_damage_arg("trim", dmg, damage);
-        if (rc == CLI_OK && (st = cli_apply_profile(dmg)) != F16D_OK) {
-            cli_error("trim", "--damage '%s': %s", damage, f16d_damage_errmsg(dmg));
-            rc = cli_exit_for_status(st);
-        }
-        if (rc != CLI_OK) {
-            f16d_sim_free(sim);
-            return rc;
-        }
-    }
+    if ((rc = cli_analysis_sim("trim", xcg, physics, damage, &sim)) != CLI_OK)
+        return rc;
     f16d_trim_request req = {alt, vt, gamma, turn, free_bank, split_stab};
     f16d_trim_result res;
     memset(&res, 0, sizeof res);
-    st = f16d_sim_trim(sim, &req, &res);
+    const f16d_physics physics_used = f16d_damage_physics(f16d_sim_damage(sim));
+    f16d_status st = f16d_sim_trim(sim, &req, &res);
     if (st != F16D_OK && st != F16D_E_TRIM_NO_CONVERGENCE && st != F16D_E_TRIM_LIMIT) {
         cli_error("trim", "%s", f16d_sim_errmsg(sim));
         f16d_sim_free(sim);
@@ -120,8 +98,7 @@ int cli_trim(int argc, char **argv)
         cJSON_AddNumberToObject(o, "power_pct", z(s->power_pct));
         cJSON_AddNumberToObject(o, "residual", z(res.residual));
         cJSON_AddStringToObject(o, "status", f16di_trim_status_name(st));
-        cJSON_AddStringToObject(o, "physics",
-                                cfg.physics == F16D_PHYSICS_CONSISTENT ? "consistent" : "seed");
+        cJSON_AddStringToObject(o, "physics", cli_physics_name(physics_used));
         if (split_stab) {
             cJSON_AddNumberToObject(o, "stab_left_rad", z(c->stab_left_rad));
             cJSON_AddNumberToObject(o, "stab_right_rad", z(c->stab_right_rad));
@@ -133,7 +110,7 @@ int cli_trim(int argc, char **argv)
     } else {
         printf("trim at altitude %g m, airspeed %g m/s, gamma %g rad, turn rate %g rad/s%s%s%s\n",
                alt, vt, gamma, turn, damage ? ", damage " : "", damage ? damage : "",
-               cfg.physics == F16D_PHYSICS_CONSISTENT ? ", physics consistent" : "");
+               physics_used == F16D_PHYSICS_CONSISTENT ? ", physics consistent" : "");
         printf("  %-14s %.9g\n", "throttle", z(c->throttle));
         printf("  %-14s %.9g\n", "elevator_rad", z(elevator));
         if (split_stab)
