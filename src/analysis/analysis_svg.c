@@ -11,6 +11,7 @@
 
 #include "io/atomic_file.h"
 #include "io/svg.h"
+#include "io/xml_escape.h"
 
 #define WIDTH 1000.0
 #define LEFT 70.0
@@ -47,7 +48,7 @@ static double py(const frame *f, double v)
 static void text(FILE *fp, double x, double y, const char *cls, const char *s)
 {
     fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" class=\"%s\">", x, y, cls);
-    f16di_xml_escape(fp, s);
+    f16di_xml_escape(fp, s, 0);
     fputs("</text>\n", fp);
 }
 
@@ -83,7 +84,7 @@ static void axes(FILE *fp, const frame *f, const char *title, const char *xlabel
     text(fp, f->x0 + f->w / 2, f->y0 + f->h + 32, "xlabel", xlabel);
     fprintf(fp, "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" class=\"ylabel\">",
             f->x0 - 46, f->y0 + f->h / 2);
-    f16di_xml_escape(fp, ylabel);
+    f16di_xml_escape(fp, ylabel, 0);
     fputs("</text>\n", fp);
 }
 
@@ -337,10 +338,10 @@ f16d_status f16di_analysis_svg_fprint(FILE *fp, const f16d_analysis *a, const ch
           fp);
     const char *t = title ? title : "f16damage analyze";
     fputs("<title>", fp);
-    f16di_xml_escape(fp, t);
+    f16di_xml_escape(fp, t, 0);
     fputs("</title>\n<rect width=\"100%\" height=\"100%\" fill=\"#fafafa\"/>\n", fp);
     fprintf(fp, "<text x=\"%.1f\" y=\"24\" font-size=\"15\" font-weight=\"bold\">", LEFT);
-    f16di_xml_escape(fp, t);
+    f16di_xml_escape(fp, t, 0);
     fputs("</text>\n", fp);
     char d[160], h[160], line[512];
     describe_min(d, sizeof d, "damaged", &a->damaged_min);

@@ -26,45 +26,13 @@
 
 #include "cli/suite.h"
 #include "io/atomic_file.h"
+#include "io/xml_escape.h"
 
-/* Escaped XML character data; in an attribute, line breaks and tabs as
- * character references (a parser would turn them into spaces). */
+/* Escaped XML text of a report string (cleaned first: suite_clean_text). */
 static void xml_put(FILE *fp, const char *s, int in_attribute)
 {
     char *clean = suite_clean_text(s);
-    for (const unsigned char *p = (const unsigned char *)(clean ? clean : ""); *p; p++) {
-        switch (*p) {
-        case '<':
-            fputs("&lt;", fp);
-            break;
-        case '>':
-            fputs("&gt;", fp);
-            break;
-        case '&':
-            fputs("&amp;", fp);
-            break;
-        case '"':
-            fputs("&quot;", fp);
-            break;
-        case '\'':
-            fputs("&apos;", fp);
-            break;
-        case '\r':
-            fputs("&#13;", fp);
-            break;
-        case '\n':
-            in_attribute ? fputs("&#10;", fp) : fputc('\n', fp);
-            break;
-        case '\t':
-            in_attribute ? fputs("&#9;", fp) : fputc('\t', fp);
-            break;
-        default:
-            if (*p < 0x20)
-                fprintf(fp, "\\x%02X", *p);
-            else
-                fputc(*p, fp);
-        }
-    }
+    f16di_xml_escape(fp, clean ? clean : "", in_attribute);
     free(clean);
 }
 

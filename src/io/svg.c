@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "io/atomic_file.h"
+#include "io/xml_escape.h"
 
 #define MARGIN_LEFT 70.0
 #define MARGIN_RIGHT 150.0
@@ -24,34 +25,6 @@
 static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                                       "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 static const char *const marker_class[] = {"event", "envelope", "ground"};
-
-void f16di_xml_escape(FILE *fp, const char *s)
-{
-    if (!s)
-        return;
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-        switch (*p) {
-        case '<':
-            fputs("&lt;", fp);
-            break;
-        case '>':
-            fputs("&gt;", fp);
-            break;
-        case '&':
-            fputs("&amp;", fp);
-            break;
-        case '"':
-            fputs("&quot;", fp);
-            break;
-        case '\'':
-            fputs("&apos;", fp);
-            break;
-        default:
-            if (*p >= 0x20 || *p == '\t' || *p == '\n')
-                fputc(*p, fp);
-        }
-    }
-}
 
 static double value_at(const double *v, size_t stride, size_t i)
 {
@@ -184,14 +157,14 @@ static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame 
                        const size_t *tag)
 {
     fputs("<g class=\"panel\" data-panel=\"", fp);
-    f16di_xml_escape(fp, pl->panels[p]);
+    f16di_xml_escape(fp, pl->panels[p], 1);
     fputs("\">\n", fp);
     fprintf(fp,
             "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#fff\" "
             "stroke=\"#999\"/>\n",
             f->x0, f->y0, f->w, f->h);
     fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" class=\"ptitle\">", f->x0 + 4, f->y0 - 5);
-    f16di_xml_escape(fp, pl->panels[p]);
+    f16di_xml_escape(fp, pl->panels[p], 0);
     fputs("</text>\n", fp);
     double step = f16di_svg_nice_step(f->v1 - f->v0);
     for (double v = ceil(f->v0 / step) * step; v <= f->v1; v += step) {
@@ -217,7 +190,7 @@ static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame 
             continue;
         const char *color = palette[legend % (sizeof palette / sizeof palette[0])];
         fprintf(fp, "<polyline class=\"series\" data-series=\"");
-        f16di_xml_escape(fp, s->name);
+        f16di_xml_escape(fp, s->name, 1);
         fprintf(fp, "\" fill=\"none\" stroke=\"%s\" stroke-width=\"1.3\"%s points=\"", color,
                 s->dashed ? " stroke-dasharray=\"6,3\"" : "");
         emit_points(fp, pl, s, f);
@@ -230,7 +203,7 @@ static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame 
                     f->x0 + f->w + 10, ly - 4, f->x0 + f->w + 28, ly - 4, color);
         fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" fill=\"%s\" class=\"legend\">",
                 f->x0 + f->w + (s->dashed ? 32 : 10), ly, color);
-        f16di_xml_escape(fp, s->name);
+        f16di_xml_escape(fp, s->name, 0);
         fputs("</text>\n", fp);
         legend++;
     }
@@ -247,7 +220,7 @@ static void emit_panel(FILE *fp, const f16d_svg_plot *pl, size_t p, const frame 
         fprintf(fp, "%zu: t = %g s", tag[m], t);
         if (pl->markers[m].label && *pl->markers[m].label) {
             fputs(": ", fp);
-            f16di_xml_escape(fp, pl->markers[m].label);
+            f16di_xml_escape(fp, pl->markers[m].label, 0);
         }
         fputs("</title></line>\n", fp);
         if (p == 0) /* the tag at the top of the first panel, inside the frame */
@@ -307,10 +280,10 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
           "text.ground{fill:#8b0000}</style>\n",
           fp);
     fputs("<title>", fp);
-    f16di_xml_escape(fp, pl->title ? pl->title : "f16damage time history");
+    f16di_xml_escape(fp, pl->title ? pl->title : "f16damage time history", 0);
     fputs("</title>\n<rect width=\"100%\" height=\"100%\" fill=\"#fafafa\"/>\n", fp);
     fprintf(fp, "<text x=\"%.1f\" y=\"20\" font-size=\"14\" font-weight=\"bold\">", MARGIN_LEFT);
-    f16di_xml_escape(fp, pl->title ? pl->title : "f16damage time history");
+    f16di_xml_escape(fp, pl->title ? pl->title : "f16damage time history", 0);
     fputs("</text>\n", fp);
     for (size_t p = 0; p < pl->n_panels; p++) {
         frame f = {MARGIN_LEFT,
@@ -341,14 +314,15 @@ f16d_status f16di_svg_fprint(FILE *fp, const f16d_svg_plot *pl, char *err, size_
         for (size_t j = k; j < pl->n_markers && tag[order[j]] == tag[i]; j++) {
             const char *lab = pl->markers[order[j]].label;
             fputs(j > k ? "; " : "", fp);
-            f16di_xml_escape(fp, lab && *lab ? lab : marker_class[pl->markers[order[j]].kind % 3]);
+            f16di_xml_escape(fp, lab && *lab ? lab : marker_class[pl->markers[order[j]].kind % 3],
+                             0);
         }
         fputs("</text>\n", fp);
     }
     if (pl->note) {
         fprintf(fp, "<text class=\"note\" x=\"%.1f\" y=\"%.1f\" fill=\"#555\">", MARGIN_LEFT,
                 height - 8);
-        f16di_xml_escape(fp, pl->note);
+        f16di_xml_escape(fp, pl->note, 0);
         fputs("</text>\n", fp);
     }
     free(order);

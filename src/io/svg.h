@@ -69,8 +69,4 @@ f16d_status f16di_svg_write(const char *path, const f16d_svg_plot *plot, char *e
  * over span (1 for an empty or non-finite span). */
 double f16di_svg_nice_step(double span);
 
-/* Writes `s` with the five XML special characters escaped (and control
- * characters other than tab/newline dropped, which XML 1.0 forbids). */
-void f16di_xml_escape(FILE *fp, const char *s);
-
 #endif
