@@ -50,14 +50,23 @@ static double damage_value(const f16d_damage *d, const f16di_property_def *def, 
 }
 
 /* Applies the section loss of property `def`/`index` now, at t_s. */
-static f16d_status apply_section_loss(f16d_damage *d, const f16d_property_info *info, size_t index,
-                                      double v, double t_s)
+/* The path of id, formatted into *info: for messages and event labels only
+ * (a read or a write that succeeds formats nothing). */
+static const char *path_of(const f16d_aircraft *ac, f16d_property_id id, f16d_property_info *info)
+{
+    f16di_property_describe(ac, id, info);
+    return info->path;
+}
+
+static f16d_status apply_section_loss(f16d_damage *d, f16d_property_id id, size_t index, double v,
+                                      double t_s)
 {
     f16d_event ev;
+    f16d_property_info info;
     memset(&ev, 0, sizeof ev);
     ev.type = F16D_EVENT_SECTION_LOSS;
     ev.trigger_time_s = t_s;
-    snprintf(ev.label, sizeof ev.label, "%s", info->path);
+    snprintf(ev.label, sizeof ev.label, "%s", path_of(&d->ac, id, &info));
     memcpy(ev.section_loss.section, d->ac.sec[index].name, F16D_NAME_MAX);
     ev.section_loss.loss_fraction = v;
     return f16d_damage_apply(d, &ev, t_s);
@@ -191,14 +200,14 @@ f16d_status f16d_sim_property_set(f16d_sim *sim, f16d_property_id id, double val
     const f16di_property_def *d = sim_def(sim, id, &index);
     if (!d)
         return F16D_E_INVALID_ARG;
-    f16di_property_describe(aircraft_of(sim), id, &info);
     if (!d->writable)
-        return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "property '%s' is read-only", info.path);
+        return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "property '%s' is read-only",
+                              path_of(aircraft_of(sim), id, &info));
     if (!isfinite(value))
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "property '%s': finite value expected",
-                              info.path);
+                              path_of(aircraft_of(sim), id, &info));
     if (d->kind == F16D_PROPERTY_SECTION) {
-        f16d_status st = apply_section_loss(sim->damage, &info, index, value, f16d_sim_time(sim));
+        f16d_status st = apply_section_loss(sim->damage, id, index, value, f16d_sim_time(sim));
         if (st != F16D_OK)
             return f16di_sim_fail(sim, st, "%s", f16d_damage_errmsg(sim->damage));
         return F16D_OK;
@@ -208,7 +217,7 @@ f16d_status f16d_sim_property_set(f16d_sim *sim, f16d_property_id id, double val
             return f16di_sim_fail(sim, F16D_E_STATE,
                                   "property '%s': the sim has no initial condition: trim it or "
                                   "set its whole state first",
-                                  info.path);
+                                  path_of(aircraft_of(sim), id, &info));
         f16d_state x = *cached_state(sim);
         store(&x, d->offset, value);
         return f16d_sim_set_state(sim, &x);
@@ -257,8 +266,7 @@ f16d_status f16d_damage_property_find(const f16d_damage *damage, const char *pat
 }
 
 /* The definition of id, or NULL with the handle's message set. */
-static const f16di_property_def *damage_def(f16d_damage *d, f16d_property_id id, size_t *index,
-                                            f16d_property_info *info)
+static const f16di_property_def *damage_def(f16d_damage *d, f16d_property_id id, size_t *index)
 {
     const f16di_property_def *def = f16di_property_def_of(&d->ac, id, index);
     if (!def) {
@@ -266,7 +274,6 @@ static const f16di_property_def *damage_def(f16d_damage *d, f16d_property_id id,
                        (unsigned long)id, f16di_property_count(&d->ac));
         return NULL;
     }
-    f16di_property_describe(&d->ac, id, info);
     return def;
 }
 
@@ -276,13 +283,13 @@ f16d_status f16d_damage_property_get(f16d_damage *damage, f16d_property_id id, d
     f16d_property_info info;
     if (!damage || !value)
         return F16D_E_INVALID_ARG;
-    const f16di_property_def *d = damage_def(damage, id, &index, &info);
+    const f16di_property_def *d = damage_def(damage, id, &index);
     if (!d)
         return F16D_E_INVALID_ARG;
     if (needs_plant(d->kind))
         return f16di_dmg_fail(damage, F16D_E_STATE,
                               "property '%s' needs a plant (not on a damage handle alone)",
-                              info.path);
+                              path_of(&damage->ac, id, &info));
     if (d->kind == F16D_PROPERTY_MASS) {
         f16d_mass_properties m;
         f16d_damage_mass_properties(damage, &m);
@@ -304,17 +311,18 @@ f16d_status f16d_damage_property_set(f16d_damage *damage, f16d_property_id id, d
     f16d_property_info info;
     if (!damage)
         return F16D_E_INVALID_ARG;
-    const f16di_property_def *d = damage_def(damage, id, &index, &info);
+    const f16di_property_def *d = damage_def(damage, id, &index);
     if (!d)
         return F16D_E_INVALID_ARG;
     if (!d->writable)
-        return f16di_dmg_fail(damage, F16D_E_INVALID_ARG, "property '%s' is read-only", info.path);
+        return f16di_dmg_fail(damage, F16D_E_INVALID_ARG, "property '%s' is read-only",
+                              path_of(&damage->ac, id, &info));
     if (!isfinite(value))
         return f16di_dmg_fail(damage, F16D_E_INVALID_ARG, "property '%s': finite value expected",
-                              info.path);
+                              path_of(&damage->ac, id, &info));
     if (d->kind != F16D_PROPERTY_SECTION)
         return f16di_dmg_fail(damage, F16D_E_STATE,
                               "property '%s' needs a plant (not on a damage handle alone)",
-                              info.path);
-    return apply_section_loss(damage, &info, index, value, t_s);
+                              path_of(&damage->ac, id, &info));
+    return apply_section_loss(damage, id, index, value, t_s);
 }
