@@ -154,7 +154,6 @@ static f16d_status build(f16d_batch *b, size_t n)
         return f16di_batch_fail(b, st, "batch: the damage handle could not be made");
     /* what f16d_sim_new holds: the healthy effects and geometry, the plant */
     b->healthy = *f16di_damage_effects_of(b->scratch);
-    (void)f16d_damage_geometry(b->scratch, F16D_REFGEOM_BASE, &b->healthy_geometry);
     f16d_plant healthy_plant;
     f16di_plant_init(&healthy_plant, c->sim.xcg);
     healthy_plant.constant_airspeed = c->sim.constant_airspeed;

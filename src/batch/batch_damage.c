@@ -95,9 +95,8 @@ static int refresh_plant(f16d_batch *b, size_t i)
     memset(&fx, 0, sizeof fx);
     f16di_effects_eval(b->ac, &b->f[i * b->n_sec], a->dm_struct, a->dr_struct, a->dJ_struct,
                        &a->engine, b->cfg.sim.physics, &sums, &agg, &fx);
-    if (f16di_plant_build(&p, &fx, &b->healthy, &b->healthy_geometry, b->cfg.sim.physics,
-                          b->cfg.sim.reference_geometry, b->cfg.sim.xcg,
-                          b->cfg.sim.constant_airspeed) != F16D_OK)
+    if (f16di_plant_build(&p, &fx, &b->healthy, b->cfg.sim.physics, b->cfg.sim.reference_geometry,
+                          b->cfg.sim.xcg, b->cfg.sim.constant_airspeed) != F16D_OK)
         return -1;
     f16di_batch_plant_rows(&p, rows);
     f16di_batch_set_lane_plant(f16di_batch_block_of(b, i), (int)(i % F16D_LANES), rows);

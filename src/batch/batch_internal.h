@@ -180,7 +180,6 @@ struct f16d_batch {
     f16d_damage *scratch; /* parses, checks and writes profiles */
     f16d_sim *ref;        /* checks start states, trims (healthy) */
     f16d_damage_effects healthy;
-    f16d_geometry healthy_geometry;
     double p_healthy[P_COUNT]; /* the healthy plant's row values */
     batch_cells *cells;        /* the tables for the kernel (64-byte aligned) */
     const batch_kernel *kernel;

@@ -81,33 +81,8 @@ static f16d_status no_initial_condition(f16d_sim *sim, const char *what)
                           what);
 }
 
-/*
- * physics "consistent": the deltas are normalised by the healthy section
- * aggregates (S_base, b_base, cbar_base of the specification) but the plant
- * dimensionalises coefficients with its own S, b, cbar (effective or base).
- * Re-normalise them so that q * S * b * dMx is the moment the strip theory
- * computed, q * S_base * b_base * dMx (docs/physics.md, "Delta
- * normalisation"). With no wing area left there is no reference area and
- * no aerodynamic force at all, so the deltas are moot.
- */
-static void rescale_deltas(const f16d_geometry *g, f16d_plant *p)
-{
-    const double S = p->S_ft2 * F16D_M_PER_FT * F16D_M_PER_FT;
-    const double b = p->b_ft * F16D_M_PER_FT, c = p->cbar_ft * F16D_M_PER_FT;
-    const double kF = S > 0.0 ? g->sections_base_S_m2 / S : 0.0;
-    const double kb = b > 0.0 ? g->sections_base_b_m / b : 0.0;
-    const double kc = c > 0.0 ? g->sections_base_cbar_m / c : 0.0;
-    p->Cy_alpha *= kF;
-    p->Cx0 *= kF;
-    p->Cz_beta *= kF;
-    p->Mx_alpha *= kF * kb;
-    p->Mz0 *= kF * kb;
-    p->My_alpha *= kF * kc;
-}
-
 f16d_status f16di_plant_build(f16d_plant *out, const f16d_damage_effects *e,
-                              const f16d_damage_effects *healthy,
-                              const f16d_geometry *healthy_geometry, f16d_physics physics,
+                              const f16d_damage_effects *healthy, f16d_physics physics,
                               f16d_reference_geometry refgeom, double xcg, int constant_airspeed)
 {
     f16d_plant p;
@@ -119,8 +94,6 @@ f16d_status f16di_plant_build(f16d_plant *out, const f16d_damage_effects *e,
         &p, e, healthy, consistent ? F16D_REFGEOM_BASE : refgeom, xcg, constant_airspeed);
     if (st != F16D_OK)
         return st;
-    if (consistent)
-        rescale_deltas(healthy_geometry, &p);
     *out = p;
     return F16D_OK;
 }
@@ -130,9 +103,9 @@ f16d_status f16di_sim_refresh_plant(f16d_sim *sim)
     const f16d_damage_effects *e = f16di_damage_effects_of(sim->damage);
     if (e->version == sim->effects_version)
         return F16D_OK;
-    f16d_status st = f16di_plant_build(
-        &sim->plant, e, &sim->healthy, &sim->healthy_geometry, f16d_damage_physics(sim->damage),
-        sim->cfg.reference_geometry, sim->cfg.xcg, sim->cfg.constant_airspeed);
+    f16d_status st =
+        f16di_plant_build(&sim->plant, e, &sim->healthy, f16d_damage_physics(sim->damage),
+                          sim->cfg.reference_geometry, sim->cfg.xcg, sim->cfg.constant_airspeed);
     if (st != F16D_OK)
         return f16di_sim_fail(sim, st,
                               "damage leaves no physical aircraft (mass %.6g kg, inertia "
@@ -230,7 +203,6 @@ f16d_status f16d_sim_new(f16d_sim **out, const f16d_sim_config *cfg_in)
     sim->cfg = cfg;
     sim->stepper = stepper_of(cfg.integrator);
     sim->healthy = *f16di_damage_effects_of(sim->damage);
-    (void)f16d_damage_geometry(sim->damage, F16D_REFGEOM_BASE, &sim->healthy_geometry);
     f16di_plant_init(&sim->plant, cfg.xcg);
     sim->plant.constant_airspeed = cfg.constant_airspeed;
     sim->effects_version = sim->healthy.version;

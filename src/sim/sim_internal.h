@@ -34,11 +34,10 @@ typedef struct f16di_property_cache {
 
 struct f16d_sim {
     f16d_sim_config cfg;
-    f16d_aircraft *aircraft;        /* owned copy */
-    f16d_damage *damage;            /* owned */
-    f16d_damage_effects healthy;    /* effects of the healthy aircraft */
-    f16d_geometry healthy_geometry; /* section aggregates healthy (delta normalisation) */
-    uint64_t effects_version;       /* version the plant was last built from */
+    f16d_aircraft *aircraft;     /* owned copy */
+    f16d_damage *damage;         /* owned */
+    f16d_damage_effects healthy; /* effects of the healthy aircraft */
+    uint64_t effects_version;    /* version the plant was last built from */
     f16d_plant plant;
     const f16d_stepper *stepper;
 
@@ -83,13 +82,12 @@ static inline void f16di_sim_touch(f16d_sim *sim)
 /* Rebuilds the plant from the damage effects if they changed. */
 f16d_status f16di_sim_refresh_plant(f16d_sim *sim);
 
-/* The plant of damage effects e (base + (e - healthy), and under physics
- * "consistent" the base geometry with the deltas renormalised by the
- * healthy section aggregates): what a sim and the batch step with.
+/* The plant of damage effects e (base + (e - healthy); under physics
+ * "consistent" on the base geometry, the lost sections' shares carrying the
+ * damage and no strip deltas): what a sim and the batch step with.
  * F16D_E_INVALID_ARG when e leaves no physical aircraft; *out untouched. */
 f16d_status f16di_plant_build(f16d_plant *out, const f16d_damage_effects *e,
-                              const f16d_damage_effects *healthy,
-                              const f16d_geometry *healthy_geometry, f16d_physics physics,
+                              const f16d_damage_effects *healthy, f16d_physics physics,
                               f16d_reference_geometry refgeom, double xcg, int constant_airspeed);
 
 /* An angle into (-pi, pi] (phi and psi after each step). */
