@@ -207,7 +207,6 @@ f16d_status f16d_sim_new(f16d_sim **out, const f16d_sim_config *cfg_in)
     sim->plant.constant_airspeed = cfg.constant_airspeed;
     sim->effects_version = sim->healthy.version;
     f16d_envelope_default(&sim->envelope);
-    sim->ground = cfg.ground;
     no_state(sim);
     sim->revision = 1; /* the caches start at 0: empty */
     *out = sim;
@@ -229,6 +228,7 @@ size_t f16d_sim_memory_bytes(const f16d_sim *sim)
     if (!sim)
         return 0;
     return sizeof *sim + (sim->warnings ? F16DI_WARNINGS_KEPT * sizeof *sim->warnings : 0) +
+           (sim->warning_info ? F16DI_WARNINGS_KEPT * sizeof *sim->warning_info : 0) +
            f16d_damage_memory_bytes(sim->damage);
 }
 
@@ -319,7 +319,6 @@ f16d_status f16d_sim_set_ground_policy(f16d_sim *sim, f16d_ground_policy policy)
     CHECK_SIM(sim);
     if (policy != F16D_GROUND_STOP && policy != F16D_GROUND_CONTINUE)
         return f16di_sim_fail(sim, F16D_E_INVALID_ARG, "unknown ground policy %d", (int)policy);
-    sim->ground = policy;
     sim->cfg.ground = policy;
     return F16D_OK;
 }
@@ -622,7 +621,7 @@ step_once(f16d_sim *sim)
      * in (-pi, pi] so logs read as attitudes, not as turns counted */
     f16di_wrap_angle(&sim->x[X_PHI]);
     f16di_wrap_angle(&sim->x[X_PSI]);
-    if (sim->x[X_ALT] <= 0.0 && sim->ground == F16D_GROUND_STOP) {
+    if (sim->x[X_ALT] <= 0.0 && sim->cfg.ground == F16D_GROUND_STOP) {
         sim->steps++; /* the step happened: the flight ends at its end */
         return ground_impact(sim, x_prev, t_prev, sim->cfg.dt_s);
     }
@@ -643,7 +642,7 @@ f16d_status f16d_sim_step(f16d_sim *sim, uint64_t n)
     sim->stop.quantity[0] = 0;
     if (n > 0 && !sim->has_initial)
         return stopped(sim, no_initial_condition(sim, "step"), "");
-    if (n > 0 && sim->x[X_ALT] <= 0.0 && sim->ground == F16D_GROUND_STOP)
+    if (n > 0 && sim->x[X_ALT] <= 0.0 && sim->cfg.ground == F16D_GROUND_STOP)
         return ground_impact(sim, sim->x, f16d_sim_time(sim), 0.0); /* on the ground already */
     for (uint64_t i = 0; i < n; i++) {
         f16d_status st = step_once(sim);

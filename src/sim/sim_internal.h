@@ -50,9 +50,8 @@ struct f16d_sim {
     f16d_warning_callback warn_cb;
     void *warn_user;
 
-    int has_initial;           /* trimmed or given a state: a new sim has no flight condition */
-    f16d_ground_policy ground; /* what a step that reaches altitude <= 0 does */
-    f16d_stop stop;            /* of the last step call (time and state: only when it failed) */
+    int has_initial; /* trimmed or given a state: a new sim has no flight condition */
+    f16d_stop stop;  /* of the last step call (time and state: only when it failed) */
     char (*warnings)[F16DI_WARNING_CHARS]; /* envelope warnings kept, NULL until the first */
     f16d_warning_info *warning_info;       /* the same as data */
     size_t n_warnings;
