@@ -68,38 +68,6 @@ static cJSON *inertia_obj(const double j[6])
     return o;
 }
 
-static const char *mode_name(f16d_failure_mode m)
-{
-    switch (m) {
-    case F16D_FAILURE_HEALTHY:
-        return "healthy";
-    case F16D_FAILURE_JAM:
-        return "jam";
-    case F16D_FAILURE_EFFICIENCY_LOSS:
-        return "efficiency_loss";
-    case F16D_FAILURE_LOST:
-        return "lost";
-    case F16D_FAILURE_FREE_FLOATING:
-        return "free_floating";
-    }
-    return "unknown";
-}
-
-static const char *event_type_name(f16d_event_type t)
-{
-    switch (t) {
-    case F16D_EVENT_SECTION_LOSS:
-        return "section_loss";
-    case F16D_EVENT_CONTROL_FAILURE:
-        return "control_failure";
-    case F16D_EVENT_ENGINE_FAILURE:
-        return "engine_failure";
-    case F16D_EVENT_STRUCTURAL_CHANGE:
-        return "structural_change";
-    }
-    return "unknown";
-}
-
 /* ------------------------------------------------------- damage state */
 /* physics "consistent": f16d_aero_shares, field for field. */
 static cJSON *shares_json(const f16d_aero_shares *s)
@@ -186,7 +154,8 @@ static cJSON *damage_state_json(const f16d_damage *dmg, double alpha, double bet
             continue;
         cJSON *c = cJSON_CreateObject();
         cJSON_AddStringToObject(c, "surface", ci.surface);
-        cJSON_AddStringToObject(c, "mode", ci.is_custom ? "custom" : mode_name(ci.mode));
+        cJSON_AddStringToObject(c, "mode",
+                                ci.is_custom ? "custom" : f16d_failure_mode_name(ci.mode));
         if (ci.mode == F16D_FAILURE_JAM)
             cJSON_AddNumberToObject(c, "jam_position_rad", ci.jam_position_rad);
         if (ci.mode == F16D_FAILURE_EFFICIENCY_LOSS)
@@ -516,7 +485,7 @@ int cli_describe(int argc, char **argv)
                 int have_log = nl > 0 && f16d_damage_log_entry(dmg, nl - 1, &le) == F16D_OK;
                 cJSON_AddNumberToObject(s, "index", (double)(i + 1));
                 cJSON_AddNumberToObject(s, "time_s", ev[i].trigger_time_s);
-                cJSON_AddStringToObject(s, "type", event_type_name(ev[i].type));
+                cJSON_AddStringToObject(s, "type", f16d_event_type_name(ev[i].type));
                 cJSON_AddStringToObject(s, "label", ev[i].label);
                 cJSON_AddStringToObject(s, "change", have_log ? le.change : "");
                 cJSON_AddItemToArray(after, s);
