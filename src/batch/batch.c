@@ -81,25 +81,12 @@ F16D_API f16d_status f16d_batch_config_check(const f16d_batch_config *cfg, size_
     if (cfg->threads > THREADS_MAX)
         return config_fail(err, err_len, F16D_E_INVALID_ARG, "batch config: %u threads (max %d)",
                            cfg->threads, THREADS_MAX);
-    if (!(sc->dt_s > 0.0 && sc->dt_s <= 1.0))
-        return config_fail(err, err_len, F16D_E_INVALID_ARG,
-                           "batch config: dt_s %g must be in (0, 1]", sc->dt_s);
-    if (!(sc->xcg >= 0.0 && sc->xcg <= 1.0))
-        return config_fail(err, err_len, F16D_E_INVALID_ARG,
-                           "batch config: xcg %g outside [0, 1] (fraction of cbar)", sc->xcg);
-    if (sc->integrator != F16D_INTEGRATOR_RK4 && sc->integrator != F16D_INTEGRATOR_EULER)
-        return config_fail(err, err_len, F16D_E_INVALID_ARG, "batch config: unknown integrator %d",
-                           (int)sc->integrator);
-    if (sc->physics != F16D_PHYSICS_SEED && sc->physics != F16D_PHYSICS_CONSISTENT)
-        return config_fail(err, err_len, F16D_E_INVALID_ARG, "batch config: unknown physics %d",
-                           (int)sc->physics);
-    if (sc->reference_geometry != F16D_REFGEOM_EFFECTIVE &&
-        sc->reference_geometry != F16D_REFGEOM_BASE)
-        return config_fail(err, err_len, F16D_E_INVALID_ARG,
-                           "batch config: unknown reference geometry %d",
-                           (int)sc->reference_geometry);
+    char why[256];
+    f16d_status st = f16d_sim_config_validate(sc, why, sizeof why); /* the sim's own rules */
+    if (st != F16D_OK)
+        return config_fail(err, err_len, st, "batch config: %s", why);
     f16d_sim *probe = NULL; /* the envelope with f16d_sim's own checks */
-    f16d_status st = f16d_sim_new(&probe, sc);
+    st = f16d_sim_new(&probe, sc);
     if (st != F16D_OK)
         return config_fail(err, err_len, st, "batch config: the sim configuration is refused (%s)",
                            f16d_strerror(st));

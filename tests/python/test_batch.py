@@ -171,7 +171,7 @@ class BadInputTest(unittest.TestCase):
             f16.BatchSim(4, physics="sloppy")
         with self.assertRaisesRegex(ValueError, "n must be a positive int"):
             f16.BatchSim(0)
-        with self.assertRaisesRegex(f16.InvalidArgumentError, "dt_s 2 must be in"):
+        with self.assertRaisesRegex(f16.InvalidArgumentError, r"dt 2 s outside \(0, 1\]"):
             f16.BatchSim(4, dt_s=2.0)
         with self.assertRaisesRegex(f16.InvalidArgumentError, "policy 'warn'"):
             f16.BatchSim(4, envelope={"policy": "warn"})
