@@ -31,6 +31,7 @@ aircraft from s (f16damage.aircraft_seed), later resets the next episodes.
 
 import numpy as np
 
+from ._lib import STATE_MEMBERS
 from .batch import TERMINAL, TIME_LIMIT, BatchSim
 
 try:  # Gymnasium is not a Debian package; used when present
@@ -45,7 +46,8 @@ _DEG = np.pi / 180.0
 ACTION_LOW = np.array([0.0, -25.0 * _DEG, -25.0 * _DEG, -21.5 * _DEG, -30.0 * _DEG])
 ACTION_HIGH = -ACTION_LOW
 ACTION_HIGH[0] = 1.0
-PHI, ALTITUDE = 3, 11  # observation columns
+# observation columns: the state comes first, in the library's member order
+PHI, ALTITUDE = STATE_MEMBERS.index("phi_rad"), STATE_MEMBERS.index("altitude_m")
 
 
 class Box:
@@ -221,10 +223,15 @@ class DamageRecoveryVecEnv(_VecBase):
     """num_envs aircraft on one BatchSim (threads= for its threads); the
     task of this module's docstring. An environment whose episode ended
     restarts in the same step (its next episode): the returned observation
-    is the new episode's first, info["final_observation"][i] the one it
-    ended in where info["_final_observation"][i] is True."""
+    is the new episode's first, info["final_obs"][i] the one it ended in
+    where info["_final_obs"][i] is True (Gymnasium 1.x's SameStep mode;
+    final_observation/_final_observation, Gymnasium 0.29's names, too)."""
 
-    metadata = {"render_modes": [], "autoreset_mode": "same-step"}
+    metadata = {"render_modes": [],
+                "autoreset_mode": (gymnasium.vector.AutoresetMode.SAME_STEP
+                                   if gymnasium is not None
+                                   and hasattr(gymnasium.vector, "AutoresetMode")
+                                   else "SameStep")}
     render_mode = None
     spec = None
 
@@ -262,8 +269,8 @@ class DamageRecoveryVecEnv(_VecBase):
         info = {"ended": ended}
         done = np.flatnonzero(ended)
         if done.size:
-            info["final_observation"] = final
-            info["_final_observation"] = ended != 0
+            info["final_obs"] = info["final_observation"] = final
+            info["_final_obs"] = info["_final_observation"] = ended != 0
             for i in done:  # the next episode, in the same step
                 t.batch.reset(int(i))
         obs = t.batch.observation().copy()

@@ -77,7 +77,11 @@ class GymnasiumBranchTest(unittest.TestCase):
             def __init__(self, low, high, shape, dtype):
                 self.low, self.high, self.shape, self.dtype = low, high, shape, dtype
 
+        class AutoresetMode:  # Gymnasium 1.x: gymnasium.vector.AutoresetMode
+            SAME_STEP = object()
+
         gym.Env, spaces.Box, vector.VectorEnv = Env, StubBox, VectorEnv
+        vector.AutoresetMode = AutoresetMode
         gym.spaces, gym.vector = spaces, vector
         saved = {k: sys.modules.get(k) for k in ("gymnasium", "gymnasium.spaces",
                                                  "gymnasium.vector")}
@@ -93,6 +97,8 @@ class GymnasiumBranchTest(unittest.TestCase):
             venv = mod.DamageRecoveryVecEnv(2)
             self.assertIsInstance(venv, VectorEnv)
             self.assertEqual(venv.observation_space.shape, (2, 31))
+            # the vector env declares Gymnasium's own same-step mode
+            self.assertIs(venv.metadata["autoreset_mode"], AutoresetMode.SAME_STEP)
             env.close()
             venv.close()
         finally:
@@ -230,6 +236,9 @@ class VecEnvTest(unittest.TestCase):
         self.assertTrue(terminated[:3].all())
         self.assertFalse(terminated[3:].any())
         self.assertTrue(info["_final_observation"][:3].all())
+        # Gymnasium 1.x's names carry the same arrays
+        self.assertIs(info["final_obs"], info["final_observation"])
+        self.assertIs(info["_final_obs"], info["_final_observation"])
         final = info["final_observation"]
         self.assertTrue(np.all(final[:3, 11] >= 0.0))  # where they ended
         self.assertTrue(np.all(final[:3, 11] < 1.0))
