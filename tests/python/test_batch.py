@@ -158,6 +158,12 @@ class BadInputTest(unittest.TestCase):
             self.b.load_preset("NOPE")
         with self.assertRaisesRegex(ValueError, "fraction 1.5 outside"):
             self.b.schedule(1.0, f16.section_loss(section="left_tip", fraction=1.5))
+        # the same fraction past Python's own check: the library's event
+        # validation refuses it (the specification's f_s in [0, 1])
+        past = ('{"events": [{"trigger_time": 1, "event_type": "section_loss", '
+                '"payload": {"section": "left_tip", "loss_fraction": 1.5}}]}')
+        with self.assertRaisesRegex(f16.InvalidArgumentError, "1.5"):
+            self.b.load_profile_json(past, i=2)
         with self.assertRaisesRegex(ValueError, "unknown event field 'fractoin'"):
             f16.section_loss(section="left_tip", fractoin=0.5)
         with self.assertRaisesRegex(ValueError, "severity range"):
