@@ -207,19 +207,24 @@ done:
 }
 
 /* Bytes per aircraft beyond the observation arrays: the growth of the
- * batch's heap from 1024 to 2048 aircraft, less a final-observation row. */
+ * process heap (mallinfo2, as row 6a) that a batch of 2048 aircraft holds
+ * over one of 1024, less a final-observation row; measured on the heap, not
+ * by the library's own count (f16d_batch_memory_bytes), so an allocation it
+ * forgets still shows. */
 static double bytes_per_aircraft(double *total_1024)
 {
     size_t bytes[2];
     for (int k = 0; k < 2; k++) {
         f16d_batch *b = NULL;
+        size_t h0 = bench_heap_bytes();
         if (new_batch(1024u << k, 1, F16D_MATH_EXACT, &b) != 0)
             return -1.0;
-        bytes[k] = f16d_batch_memory_bytes(b);
+        size_t h1 = bench_heap_bytes();
+        bytes[k] = h1 > h0 ? h1 - h0 : 0;
         f16d_batch_free(b);
     }
     *total_1024 = (double)bytes[0];
-    return (double)(bytes[1] - bytes[0]) / 1024.0 - 31.0 * sizeof(double);
+    return ((double)bytes[1] - (double)bytes[0]) / 1024.0 - 31.0 * sizeof(double);
 }
 
 /* ------------------------------------------------------------ Python */
