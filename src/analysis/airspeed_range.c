@@ -19,8 +19,8 @@
 #include <string.h>
 
 #include "analysis/analysis_internal.h"
+#include "model/units.h"
 
-#define RAD_PER_DEG (3.14159265358979323846 / 180.0)
 #define ALPHA_MIN_DEG -10.0
 #define ALPHA_MAX_DEG 45.0
 #define ALTITUDE_MAX_M 15240.0 /* 50 000 ft, the engine tables' top */
@@ -67,7 +67,7 @@ static f16d_status min_alpha_rate(f16d_sim *sim, double altitude_m, double v, do
     double best = HUGE_VAL;
     for (double a = ALPHA_MIN_DEG; a <= ALPHA_MAX_DEG + 1e-9; a += 0.5) {
         f16d_state xd;
-        f16d_status st = level_derivatives(sim, altitude_m, v, a * RAD_PER_DEG, &xd, NULL);
+        f16d_status st = level_derivatives(sim, altitude_m, v, a * F16D_RAD_PER_DEG, &xd, NULL);
         if (st != F16D_OK)
             return st;
         best = fmin(best, xd.alpha_rad);

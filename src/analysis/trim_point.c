@@ -16,10 +16,10 @@
 
 #include "analysis/analysis_internal.h"
 #include "model/actuators.h" /* the actuator stops (constants, read only) */
+#include "model/units.h"
 
-#define DEG_PER_RAD (180.0 / 3.14159265358979323846)
-#define ALPHA_MIN_RAD (-10.0 / DEG_PER_RAD)
-#define ALPHA_MAX_RAD (45.0 / DEG_PER_RAD)
+#define ALPHA_MIN_RAD (-10.0 / F16D_DEG_PER_RAD)
+#define ALPHA_MAX_RAD (45.0 / F16D_DEG_PER_RAD)
 
 static const char *const SURFACES[F16D_U_COUNT] = {"stab_left", "stab_right", "aileron", "rudder"};
 
@@ -47,8 +47,8 @@ static int limits_used(const f16d_trim_point *tp, limit_use *u)
         u[n].name = SURFACES[i];
         u[n].ratio = tp->usage_pct[i] / 100.0;
         snprintf(u[n].text, sizeof u[n].text, "%s %.2f deg (%.0f %% of its %.1f deg stop)",
-                 SURFACES[i], pos[i] * DEG_PER_RAD, tp->usage_pct[i],
-                 f16di_analysis_surface_limit(i) * DEG_PER_RAD);
+                 SURFACES[i], pos[i] * F16D_DEG_PER_RAD, tp->usage_pct[i],
+                 f16di_analysis_surface_limit(i) * F16D_DEG_PER_RAD);
     }
     const double thr = r->controls.throttle;
     u[n].name = "throttle";
@@ -59,8 +59,8 @@ static int limits_used(const f16d_trim_point *tp, limit_use *u)
     const double a = r->state.alpha_rad;
     u[n].name = "alpha";
     u[n].ratio = a >= 0.0 ? a / ALPHA_MAX_RAD : a / ALPHA_MIN_RAD;
-    snprintf(u[n].text, sizeof u[n].text, "alpha %.2f deg (the tables end at %s)", a * DEG_PER_RAD,
-             a >= 0.0 ? "45 deg" : "-10 deg");
+    snprintf(u[n].text, sizeof u[n].text, "alpha %.2f deg (the tables end at %s)",
+             a * F16D_DEG_PER_RAD, a >= 0.0 ? "45 deg" : "-10 deg");
     n++;
     for (int i = 1; i < n; i++) /* most used first */
         for (int k = i; k > 0 && u[k].ratio > u[k - 1].ratio; k--) {
@@ -126,8 +126,9 @@ f16d_status f16di_analysis_trim_point(f16d_sim *sim, f16d_sim *healthy, double a
             snprintf(tp.reason, sizeof tp.reason,
                      "%s needs the %s at %.1f %% of its limit (%.2f of %.1f deg), above the "
                      "%.0f %% margin",
-                     kind, SURFACES[worst], tp.usage_pct[worst], fabs(pos[worst]) * DEG_PER_RAD,
-                     f16di_analysis_surface_limit(worst) * DEG_PER_RAD, margin_pct);
+                     kind, SURFACES[worst], tp.usage_pct[worst],
+                     fabs(pos[worst]) * F16D_DEG_PER_RAD,
+                     f16di_analysis_surface_limit(worst) * F16D_DEG_PER_RAD, margin_pct);
         } else {
             tp.controllable = 1;
         }

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "damage/damage_internal.h"
+#include "model/units.h"
 
 /* A printable name for messages: the label, or the type when unlabelled. */
 const char *f16di_event_label(const f16d_event *ev)
@@ -95,7 +96,7 @@ f16d_status f16di_event_check(f16d_damage *d, const f16d_event *ev)
                                       "(+-%.4g rad, +-%g deg)",
                                       lab, ev->control_failure.jam_position_rad,
                                       ev->control_failure.surface, travel,
-                                      travel * 180.0 / 3.14159265358979323846);
+                                      travel * F16D_DEG_PER_RAD);
         }
         break;
     }
