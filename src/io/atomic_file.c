@@ -37,9 +37,10 @@ static char *dup_str(const char *s)
     return p;
 }
 
-/* "root/path", or path when root is NULL; caller frees. */
-static char *display_path(const char *root, const char *path)
+char *f16di_display_path(const char *root, const char *path)
 {
+    if (!path)
+        return NULL;
     if (!root)
         return dup_str(path);
     size_t n = strlen(root) + strlen(path) + 2;
@@ -132,7 +133,7 @@ static int open_parent(const char *root, const char *path, const char **name, ch
 {
     if (!root || !path)
         return open_parent_shown(root, path, name, err, err_len, path);
-    char *shown = display_path(root, path); /* messages name root/path */
+    char *shown = f16di_display_path(root, path); /* messages name root/path */
     int fd = open_parent_shown(root, path, name, err, err_len, shown ? shown : path);
     int e = errno;
     free(shown);
@@ -301,7 +302,7 @@ f16d_status f16di_atomic_open_in(f16d_atomic_file *af, const char *root, const c
     if (dirfd < 0)
         return errno == EINVAL || errno == EISDIR ? F16D_E_INVALID_ARG : F16D_E_IO;
     af->dirfd = dirfd;
-    af->final_path = display_path(root, path);
+    af->final_path = f16di_display_path(root, path);
     af->name = dup_str(name);
     if (!af->final_path || !af->name) {
         release(af);

@@ -105,4 +105,8 @@ void f16di_unlock_folder(int fd);
  * directory is fine; an existing non-directory is F16D_E_IO. */
 f16d_status f16di_mkdir_p(const char *path, char *err, size_t err_len);
 
+/* "root/path", or path when root is NULL, as messages show an output;
+ * NULL for no path or no memory. The caller frees. */
+char *f16di_display_path(const char *root, const char *path);
+
 #endif

@@ -74,20 +74,6 @@ static char *dup_or_null(const char *s)
     return p;
 }
 
-/* "root/path" (or path) for messages; NULL for no path or no memory. */
-static char *shown_path(const char *root, const char *path)
-{
-    if (!path)
-        return NULL;
-    if (!root)
-        return dup_or_null(path);
-    size_t n = strlen(root) + strlen(path) + 2;
-    char *p = malloc(n);
-    if (p)
-        snprintf(p, n, "%s/%s", root, path);
-    return p;
-}
-
 /* What a hard stop leaves (atomic_file.h): no final name, and for the
  * summary a marker saying the run did not complete. */
 static const char hard_stop_marker[] =
@@ -131,8 +117,8 @@ f16d_status f16d_recorder_new(f16d_recorder **out, f16d_sim *sim, const f16d_rec
     rec->csv_path = dup_or_null(cfg->csv_path);
     rec->json_path = dup_or_null(cfg->summary_path);
     rec->root = dup_or_null(cfg->output_root);
-    rec->csv_shown = shown_path(cfg->output_root, cfg->csv_path);
-    rec->json_shown = shown_path(cfg->output_root, cfg->summary_path);
+    rec->csv_shown = f16di_display_path(cfg->output_root, cfg->csv_path);
+    rec->json_shown = f16di_display_path(cfg->output_root, cfg->summary_path);
     rec->csv_guard = rec->json_guard = -1;
     if (cfg->version_key && cfg->version_value) {
         rec->version_key = dup_or_null(cfg->version_key);
