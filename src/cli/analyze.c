@@ -132,7 +132,11 @@ static void print_text(const f16d_analysis *a, const char *damage, const char *p
 
 int cli_analyze(int argc, char **argv)
 {
-    double alt = 3000.0, xcg = 0.35, margin = 90.0;
+    f16d_analysis_request req; /* the library's defaults, the options over them */
+    f16d_analysis_request_default(&req);
+    f16d_sim_config defaults;
+    f16d_sim_config_default(&defaults);
+    double xcg = defaults.xcg;
     int json = 0;
     const char *damage = NULL, *physics = NULL, *range = NULL, *svg = NULL;
     const cli_opt opts[] = {
@@ -142,12 +146,13 @@ int cli_analyze(int argc, char **argv)
          &damage, NULL},
         {"--physics", CLI_OPT_STRING, "P", "damage physics: seed (default) or consistent", &physics,
          NULL},
-        {"--altitude-m", CLI_OPT_NUMBER, "H", "altitude (m, default 3000)", &alt, NULL},
+        {"--altitude-m", CLI_OPT_NUMBER, "H", "altitude (m, default 3000)", &req.altitude_m, NULL},
         {"--airspeed-mps", CLI_OPT_STRING, "A:B:STEP",
          "sweep (m/s; default the model's range at H, step 5)", &range, NULL},
         {"--xcg", CLI_OPT_NUMBER, "X", "CG position, fraction of cbar (default 0.35)", &xcg, NULL},
         {"--margin-pct", CLI_OPT_NUMBER, "M",
-         "controllable: every surface at most M % of its limit (default 90)", &margin, NULL},
+         "controllable: every surface at most M % of its limit (default 90)", &req.usage_margin_pct,
+         NULL},
         {"--json", CLI_OPT_FLAG, NULL, "machine-readable JSON on stdout", &json, NULL},
         {"--svg", CLI_OPT_STRING, "FILE", "write the plot (surface usage, eigenvalues)", &svg,
          NULL},
@@ -175,10 +180,6 @@ int cli_analyze(int argc, char **argv)
         cli_error("analyze", "missing --damage PRESET|FILE (see 'f16damage analyze --help')");
         return CLI_USAGE;
     }
-    f16d_analysis_request req;
-    f16d_analysis_request_default(&req);
-    req.altitude_m = alt;
-    req.usage_margin_pct = margin;
     if (range && parse_range(range, &req.airspeed_min_mps, &req.airspeed_max_mps,
                              &req.airspeed_step_mps) != 0)
         return CLI_USAGE;
@@ -199,9 +200,9 @@ int cli_analyze(int argc, char **argv)
     if (st != F16D_OK) {
         /* the request's values come from the options: name them */
         if (st == F16D_E_INVALID_ARG && strstr(err, "altitude_m"))
-            cli_error("analyze", "--altitude-m %g: %s", alt, err);
+            cli_error("analyze", "--altitude-m %g: %s", req.altitude_m, err);
         else if (st == F16D_E_INVALID_ARG && strstr(err, "usage_margin_pct"))
-            cli_error("analyze", "--margin-pct %g: %s", margin, err);
+            cli_error("analyze", "--margin-pct %g: %s", req.usage_margin_pct, err);
         else if (st == F16D_E_INVALID_ARG && range)
             cli_error("analyze", "--airspeed-mps '%s': %s", range, err);
         else
@@ -210,7 +211,7 @@ int cli_analyze(int argc, char **argv)
     }
     char title[256];
     snprintf(title, sizeof title, "f16damage analyze: %s (physics %s), %g m, xcg %g", damage,
-             cli_physics_name(cfg.physics), alt, cfg.xcg);
+             cli_physics_name(cfg.physics), req.altitude_m, cfg.xcg);
     /* the SVG's folder is created as needed, as for the reports of `test` */
     if (svg && (suite_make_parent(svg, err, sizeof err) != 0 ||
                 (st = f16di_analysis_svg_write(svg, a, title, err, sizeof err)) != F16D_OK)) {
