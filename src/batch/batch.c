@@ -276,14 +276,6 @@ F16D_API size_t f16d_batch_memory_bytes(const f16d_batch *batch)
 }
 
 /* ------------------------------------------------------------ start states */
-static f16d_status index_ok(f16d_batch *b, size_t i, const char *what)
-{
-    if (i != F16D_BATCH_ALL && i >= b->n)
-        return f16di_batch_fail(b, F16D_E_INVALID_ARG, "%s: aircraft %zu of a batch of %zu", what,
-                                i, b->n);
-    return F16D_OK;
-}
-
 static void set_start(f16d_batch *b, size_t i, const double *x, const double *u)
 {
     memcpy(b->air[i].x_start, x, sizeof b->air[i].x_start);
@@ -296,7 +288,7 @@ F16D_API f16d_status f16d_batch_set_start(f16d_batch *batch, size_t i, const f16
 {
     if (batch == NULL)
         return F16D_E_INVALID_ARG;
-    f16d_status st = index_ok(batch, i, "set_start");
+    f16d_status st = f16di_batch_index_ok(batch, i, "set_start");
     if (st != F16D_OK)
         return st;
     if (state == NULL || controls == NULL)
@@ -401,7 +393,7 @@ F16D_API f16d_status f16d_batch_reset(f16d_batch *batch, size_t i)
 {
     if (batch == NULL)
         return F16D_E_INVALID_ARG;
-    f16d_status st = index_ok(batch, i, "reset");
+    f16d_status st = f16di_batch_index_ok(batch, i, "reset");
     if (st != F16D_OK)
         return st;
     const size_t first = i == F16D_BATCH_ALL ? 0 : i;

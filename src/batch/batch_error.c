@@ -17,3 +17,11 @@ f16d_status f16di_batch_fail(f16d_batch *b, f16d_status st, const char *fmt, ...
     }
     return st;
 }
+
+f16d_status f16di_batch_index_ok(f16d_batch *b, size_t i, const char *what)
+{
+    if (i != F16D_BATCH_ALL && i >= b->n)
+        return f16di_batch_fail(b, F16D_E_INVALID_ARG, "%s: aircraft %zu of a batch of %zu", what,
+                                i, b->n);
+    return F16D_OK;
+}

@@ -204,6 +204,9 @@ struct f16d_batch {
     char err[F16D_ERRMSG_MAX];
 };
 
+/* batch_error.c: F16D_OK when i is an aircraft of b or F16D_BATCH_ALL,
+ * else the error naming `what` and the index. */
+f16d_status f16di_batch_index_ok(f16d_batch *b, size_t i, const char *what);
 /* batch_error.c: formats the batch's last error and returns st. */
 f16d_status f16di_batch_fail(f16d_batch *b, f16d_status st, const char *fmt, ...)
 #if defined(__GNUC__)

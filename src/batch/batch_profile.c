@@ -132,7 +132,7 @@ static void full_event(const f16d_batch *b, size_t i, size_t k, f16d_event *ev)
         snprintf(ev->control_failure.surface, sizeof ev->control_failure.surface, "%s",
                  f16d_surface_name(be->target));
     if (a->random) /* the generator's labels, by position after its sort */
-        snprintf(ev->label, sizeof ev->label, "random_%zu_%s", k, f16d_event_type_name(ev->type));
+        f16di_random_label(ev->label, sizeof ev->label, k, ev->type);
     else if (be->label != 0)
         snprintf(ev->label, sizeof ev->label, "%s", b->labels + be->label - 1);
 }
@@ -222,14 +222,6 @@ void f16di_batch_profiles_free(f16d_batch *b)
     b->draw = NULL;
 }
 
-static f16d_status check_index(f16d_batch *b, size_t i, const char *what)
-{
-    if (i != F16D_BATCH_ALL && i >= b->n)
-        return f16di_batch_fail(b, F16D_E_INVALID_ARG, "%s: aircraft %zu of a batch of %zu", what,
-                                i, b->n);
-    return F16D_OK;
-}
-
 /* After a profile change: the window rule's shortcut from the aircraft's
  * current time (events at or before it never fire, as in f16d_damage). */
 static void rearm_next_due(f16d_batch *b, size_t i)
@@ -242,7 +234,7 @@ static void rearm_next_due(f16d_batch *b, size_t i)
 static f16d_status set_profile(f16d_batch *b, size_t i, const f16d_event *ev, size_t n,
                                const char *what)
 {
-    f16d_status st = check_index(b, i, what);
+    f16d_status st = f16di_batch_index_ok(b, i, what);
     if (st != F16D_OK)
         return st;
     if (n > UINT32_MAX / 2)
@@ -327,7 +319,7 @@ F16D_API f16d_status f16d_batch_schedule(f16d_batch *batch, size_t i, const f16d
 {
     if (batch == NULL)
         return F16D_E_INVALID_ARG;
-    f16d_status st = check_index(batch, i, "schedule");
+    f16d_status st = f16di_batch_index_ok(batch, i, "schedule");
     if (st != F16D_OK)
         return st;
     if (event == NULL)
@@ -363,7 +355,7 @@ F16D_API f16d_status f16d_batch_parse_profile(f16d_batch *batch, size_t i, const
 {
     if (batch == NULL)
         return F16D_E_INVALID_ARG;
-    f16d_status st = check_index(batch, i, "parse_profile");
+    f16d_status st = f16di_batch_index_ok(batch, i, "parse_profile");
     if (st != F16D_OK)
         return st;
     if (json == NULL)
@@ -383,7 +375,7 @@ F16D_API f16d_status f16d_batch_load_preset(f16d_batch *batch, size_t i, const c
 {
     if (batch == NULL)
         return F16D_E_INVALID_ARG;
-    f16d_status st = check_index(batch, i, "load_preset");
+    f16d_status st = f16di_batch_index_ok(batch, i, "load_preset");
     if (st != F16D_OK)
         return st;
     if ((st = f16d_damage_load_preset(batch->scratch, preset)) != F16D_OK)

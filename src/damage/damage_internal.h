@@ -258,6 +258,9 @@ void f16di_random_seed(f16di_rng *r, uint64_t seed);
 size_t f16di_random_event_count(const f16di_random_plan *plan, f16di_rng *r);
 void f16di_random_events_draw(const f16d_aircraft *ac, const f16di_random_plan *plan, f16di_rng *r,
                               f16d_event *ev, size_t n);
+/* The label of the k-th event of a drawn profile (after its sort by time):
+ * "random_<k>_<type>", which the batch's profile_json repeats. */
+void f16di_random_label(char *label, size_t cap, size_t k, f16d_event_type type);
 
 /* profile_json.c: event <-> JSON. */
 f16d_status f16di_event_from_cjson(const cJSON *obj, const char *ctx, f16d_event *ev, char *err,

@@ -235,8 +235,12 @@ void f16di_random_events_draw(const f16d_aircraft *ac, const f16di_random_plan *
         ev[j] = key;
     }
     for (i = 0; i < n; i++)
-        snprintf(ev[i].label, sizeof ev[i].label, "random_%zu_%s", i,
-                 f16d_event_type_name(ev[i].type));
+        f16di_random_label(ev[i].label, sizeof ev[i].label, i, ev[i].type);
+}
+
+void f16di_random_label(char *label, size_t cap, size_t k, f16d_event_type type)
+{
+    snprintf(label, cap, "random_%zu_%s", k, f16d_event_type_name(type));
 }
 
 F16D_API f16d_status f16d_damage_random_profile(f16d_damage *damage, const f16d_random_spec *spec,
