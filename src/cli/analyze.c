@@ -51,22 +51,15 @@ static int parse_range(const char *s, double *a, double *b, double *step)
 }
 
 typedef struct progress_state {
-    struct timespec t0;
+    double t0_s; /* cli_now_s() at the start */
     double last_s;
 } progress_state;
-
-static double since(const struct timespec *t0)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
-}
 
 /* After the first second, one line a second on stderr. */
 static void on_progress(void *user, size_t done, size_t total)
 {
     progress_state *ps = user;
-    double t = since(&ps->t0);
+    double t = cli_now_s() - ps->t0_s;
     if (t < 1.0 || t - ps->last_s < 1.0)
         return;
     ps->last_s = t;
@@ -183,8 +176,7 @@ int cli_analyze(int argc, char **argv)
     if (range && parse_range(range, &req.airspeed_min_mps, &req.airspeed_max_mps,
                              &req.airspeed_step_mps) != 0)
         return CLI_USAGE;
-    progress_state ps = {{0, 0}, 0.0};
-    clock_gettime(CLOCK_MONOTONIC, &ps.t0);
+    progress_state ps = {cli_now_s(), 0.0};
     req.progress = on_progress;
     req.progress_user = &ps;
 

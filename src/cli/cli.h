@@ -34,6 +34,9 @@ int cli_report(int argc, char **argv);
 /* `f16damage` with no arguments: run the built-in default scenario. */
 int cli_run_default(void);
 
+/* Seconds on the monotonic clock (wall times of runs and suites). */
+double cli_now_s(void);
+
 /* "f16damage CMD: message\n" on stderr. */
 void cli_error(const char *cmd, const char *fmt, ...)
 #if defined(__GNUC__)

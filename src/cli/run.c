@@ -30,13 +30,6 @@
 
 #define DEFAULT_SCENARIO "scenarios/default.lua"
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
 /* "dir/name.lua" -> "name" (caller frees). */
 static char *stem_of(const char *path)
 {
@@ -160,10 +153,10 @@ static int run_file(const char *cmdname, const char *path, run_args *a)
         opt.warn_user = a;
     }
     scen_install_sigint();
-    double t0 = now_s();
+    double t0 = cli_now_s();
     scen_outcome res;
     scen_run_file(path, &opt, &res);
-    double wall = now_s() - t0;
+    double wall = cli_now_s() - t0;
     signal(SIGINT, SIG_DFL);
     /* even under --quiet: a --set that changed nothing must not pass
      * silently (a warning, not an error: sweeps may set more than a file reads) */

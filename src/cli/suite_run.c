@@ -75,13 +75,6 @@ static char *dup_str(const char *s)
     return p;
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
 /* The signals that stop a suite run, and the one that did (0: none). */
 static const int STOP_SIGNALS[] = {SIGINT, SIGTERM, SIGHUP};
 #define N_STOP_SIGNALS (sizeof STOP_SIGNALS / sizeof STOP_SIGNALS[0])
@@ -221,7 +214,7 @@ static int spawn(worker *w, const char *path, uint64_t seed)
     w->pid = pid;
     w->res_fd = rp[0];
     w->out_fd = op[0];
-    w->start_s = now_s();
+    w->start_s = cli_now_s();
     return 0;
 }
 
@@ -261,7 +254,7 @@ static void tally_unused(param_tally *t, const cli_list *sets, const cJSON *unus
 
 static void finish(worker *w, suite_case *c, int wstatus, double timeout_s, param_tally *tally)
 {
-    c->time_s = now_s() - w->start_s;
+    c->time_s = cli_now_s() - w->start_s;
     if (w->out.truncated)
         buf_add(&w->out, "\n[output truncated]\n", 20, OUTPUT_KEEP_BYTES + 64);
     c->output = dup_str(w->out.data ? w->out.data : "");
@@ -435,7 +428,7 @@ static void service(run_state *st, worker *w)
     pid_t got = 0;
     if (w->res_fd < 0 && w->out_fd < 0) {
         got = waitpid(w->pid, &status, 0);
-    } else if (now_s() - w->start_s > plan->timeout_s) {
+    } else if (cli_now_s() - w->start_s > plan->timeout_s) {
         kill(w->pid, SIGKILL);
         w->timed_out = 1;
         got = waitpid(w->pid, &status, 0);
@@ -486,7 +479,7 @@ static int run_cases(run_state *st)
             st->running++;
         }
         size_t np = 0;
-        double now = now_s(), wait_s = 0.25;
+        double now = cli_now_s(), wait_s = 0.25;
         for (unsigned j = 0; j < st->jobs; j++) {
             const worker *w = &st->ws[j];
             if (!w->pid)
@@ -599,14 +592,14 @@ int suite_execute(const suite_plan *plan)
     for (size_t i = 0; i < N_STOP_SIGNALS; i++)
         sigaction(STOP_SIGNALS[i], &sa, &old_sa[i]);
 
-    double t0 = now_s();
+    double t0 = cli_now_s();
     int fault = !st.ws || !st.pfd || !st.done || !st.tally.unused || run_cases(&st) != 0;
     int stop_signal = runner_stop_signal;
     if (fault || stop_signal)
         stop_workers(&st);
     for (size_t i = 0; i < N_STOP_SIGNALS; i++)
         sigaction(STOP_SIGNALS[i], &old_sa[i], NULL);
-    rep.time_s = now_s() - t0;
+    rep.time_s = cli_now_s() - t0;
     free(st.ws);
     free(st.pfd);
     free(st.done);

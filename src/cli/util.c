@@ -1,6 +1,6 @@
 /*
  * util.c — helpers shared by the commands: error lines, status to exit
- * code, JSON printing, reading a file or stdin whole.
+ * code, JSON printing, reading a file or stdin whole, the wall clock.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <cjson/cJSON.h>
@@ -8,6 +8,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "cli/cli.h"
 #include "io/file_check.h"
@@ -104,4 +105,11 @@ char *cli_read_file(const char *path, size_t *len_out, char *err, size_t err_len
             *len_out = len;
     }
     return buf;
+}
+
+double cli_now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
