@@ -28,6 +28,21 @@ class SpacesTest(unittest.TestCase):
             self.assertTrue(act_space.contains(act_space.sample()))
         env.close()
 
+    def test_action_bounds_are_the_plants_actuator_stops(self):
+        # the action box must be what the library's actuators reach: a sim
+        # commanded far beyond each stop for 3 s settles its surface there
+        # (the position limits of src/model/actuators.c, not a copy of them)
+        names = ("stab_left_rad", "stab_right_rad", "aileron_rad", "rudder_rad")
+        for sign, bound in ((1.0, envs.ACTION_HIGH), (-1.0, envs.ACTION_LOW)):
+            sim = f16.Sim(ground="continue")
+            sim.trim(altitude_m=3000, airspeed_mps=150)
+            sim.set_controls(**{n: sign * 1.5 for n in names})
+            sim.step(300)
+            state = sim.state
+            for k, n in enumerate(names):
+                self.assertAlmostEqual(state[n], bound[k + 1], places=9, msg=n)
+            sim.close()
+
     def test_vector_env_spaces(self):
         venv = envs.DamageRecoveryVecEnv(6)
         self.assertEqual(venv.num_envs, 6)
