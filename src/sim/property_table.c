@@ -12,6 +12,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "damage/vocabulary.h"
+
 #define ST(f) offsetof(f16d_state, f)
 #define CT(f) offsetof(f16d_controls, f)
 #define OU(f) offsetof(f16d_outputs, f)
@@ -122,13 +124,16 @@ _Static_assert(sizeof f16di_property_fixed / sizeof f16di_property_fixed[0] == F
                "F16DI_PROPERTY_FIXED counts the fixed paths");
 #define N_DEFS F16DI_PROPERTY_FIXED
 
+/* the per-section and per-surface paths (literal formats: checked by the compiler) */
+#define SECTION_PATH "damage/section/%s/loss"
+#define SURFACE_PATH "damage/surface/%s/mode"
 static const f16di_property_def section_def = {
-    "damage/section/%s/loss", "1", "loss fraction of a section (set: apply a loss now)",
-    F16D_PROPERTY_SECTION,    0,   1};
+    SECTION_PATH,          "1", "loss fraction of a section (set: apply a loss now)",
+    F16D_PROPERTY_SECTION, 0,   1};
 static const f16di_property_def surface_def = {
-    "damage/surface/%s/mode", "1", "failure mode (0 healthy 1 jam 2 eff 3 lost 4 free)",
-    F16D_PROPERTY_SURFACE,    0,   0};
-#define N_SURFACES 5 /* the surfaces f16d_surface_name names, in its order */
+    SURFACE_PATH,          "1", "failure mode (0 healthy 1 jam 2 eff 3 lost 4 free)",
+    F16D_PROPERTY_SURFACE, 0,   0};
+#define N_SURFACES F16D_SURFACE_COUNT /* the surfaces f16d_surface_name names, in order */
 
 size_t f16di_property_count(const f16d_aircraft *ac)
 {
@@ -168,10 +173,9 @@ void f16di_property_describe(const f16d_aircraft *ac, f16d_property_id id, f16d_
         f16d_section_info si;
         if (f16d_aircraft_section(ac, index, &si) != F16D_OK)
             si.name[0] = 0;
-        snprintf(out->path, sizeof out->path, "damage/section/%s/loss", si.name);
+        snprintf(out->path, sizeof out->path, SECTION_PATH, si.name);
     } else if (d->kind == F16D_PROPERTY_SURFACE) {
-        snprintf(out->path, sizeof out->path, "damage/surface/%s/mode",
-                 f16d_surface_name((int)index));
+        snprintf(out->path, sizeof out->path, SURFACE_PATH, f16d_surface_name((int)index));
     } else {
         snprintf(out->path, sizeof out->path, "%s", d->path);
     }
@@ -207,11 +211,11 @@ f16d_status f16di_property_lookup(const f16d_aircraft *ac, const char *path, f16
         *id = (f16d_property_id)(N_DEFS + index);
         return F16D_OK;
     }
-    if (strip(path, "damage/surface/", "/mode", name, sizeof name))
-        for (int s = 0; s < N_SURFACES; s++)
-            if (strcmp(name, f16d_surface_name(s)) == 0) {
-                *id = (f16d_property_id)(N_DEFS + f16d_aircraft_section_count(ac) + (size_t)s);
-                return F16D_OK;
-            }
+    int s;
+    if (strip(path, "damage/surface/", "/mode", name, sizeof name) &&
+        (s = f16di_surface_from_name(name)) != SURF_NONE) {
+        *id = (f16d_property_id)(N_DEFS + f16d_aircraft_section_count(ac) + (size_t)s);
+        return F16D_OK;
+    }
     return F16D_E_UNKNOWN_NAME;
 }
