@@ -433,46 +433,44 @@ static void eval_triggers(lua_State *L, int sim_idx, l_sim *s, callbacks_part *p
 
 /* The command keys, in the order they are applied (elevator_rad sets both
  * halves, an explicit stab_left_rad/stab_right_rad then wins). */
-static const char *const cmd_names[F16DI_LUA_CMD_KEYS] = {
-    "throttle", "elevator_rad", "stab_left_rad", "stab_right_rad", "aileron_rad", "rudder_rad"};
+static const char *const cmd_names[L_CMD_KEYS] = {"throttle",       "elevator_rad", "stab_left_rad",
+                                                  "stab_right_rad", "aileron_rad",  "rudder_rad"};
 
-int f16di_lua_callbacks_push_keys(lua_State *L, const l_sim *s)
+/* The interned text of the command keys, made on first use from any
+ * thread of the engine (they share its context): the strings live in the
+ * context's L_CTX_CMD_KEYS table, so their text stays put. */
+static const char *const *cmd_keys(lua_State *L, l_sim *s)
 {
-    const callbacks_part *p = part_if_any(s);
-    if (!p || p->on_step_ref == LUA_NOREF)
-        return 0;
-    luaL_checkstack(L, F16DI_LUA_CMD_KEYS + 2, "on_step");
-    int base = lua_gettop(L) + 1;
-    /* interned once per Lua state, in the engine context */
-    if (f16di_lua_ctx_table(L, L_CTX_CMD_KEYS))
-        for (int i = 0; i < F16DI_LUA_CMD_KEYS; i++) {
-            lua_pushstring(L, cmd_names[i]);
-            lua_rawseti(L, -2, i + 1);
-        }
-    for (int i = 0; i < F16DI_LUA_CMD_KEYS; i++)
-        lua_rawgeti(L, base, i + 1);
-    lua_remove(L, base);
-    return base;
+    l_ctx *c = s->ctx;
+    if (c->cmd_keys[0])
+        return c->cmd_keys;
+    const char *text[L_CMD_KEYS];
+    luaL_checkstack(L, 2, "on_step");
+    f16di_lua_ctx_table(L, L_CTX_CMD_KEYS);
+    for (int i = 0; i < L_CMD_KEYS; i++) {
+        lua_pushstring(L, cmd_names[i]);
+        text[i] = lua_tostring(L, -1);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_pop(L, 1);
+    /* kept only once all are anchored (a memory error above keeps none) */
+    memcpy(c->cmd_keys, text, sizeof text);
+    return c->cmd_keys;
 }
 
 /* Reads the command table at t (a plain table: raw reads) in one pass
  * over its keys and applies the values over the current commands. Every
  * key of every returned table is checked, every step: a misspelt command
  * ("aileron" for "aileron_rad") is an error, never ignored, whether the
- * table is new or reused. keys_idx: the first of the pushed keys, or 0. */
-static void apply_commands(lua_State *L, l_sim *s, callbacks_part *p, int t, int keys_idx)
+ * table is new or reused. */
+static void apply_commands(lua_State *L, l_sim *s, callbacks_part *p, int t)
 {
-    double v[F16DI_LUA_CMD_KEYS];
+    double v[L_CMD_KEYS];
     unsigned have = 0;
-    int own = keys_idx == 0;
-    if (own)
-        keys_idx = f16di_lua_callbacks_push_keys(L, s);
     /* The keys are short strings, which Lua interns: equal names are one
      * object, so their text pointers compare (a longer key cannot be a
      * command anyway). */
-    const char *names[F16DI_LUA_CMD_KEYS];
-    for (int i = 0; i < F16DI_LUA_CMD_KEYS; i++)
-        names[i] = lua_tostring(L, keys_idx + i);
+    const char *const *names = cmd_keys(L, s);
     lua_pushnil(L);
     while (lua_next(L, t)) {
         int k = -1;
@@ -481,7 +479,7 @@ static void apply_commands(lua_State *L, l_sim *s, callbacks_part *p, int t, int
                                      "on_step: commands must be named, got a %s key",
                                      luaL_typename(L, -2));
         const char *key = lua_tostring(L, -2); /* a string key: no conversion */
-        for (int i = 0; i < F16DI_LUA_CMD_KEYS && k < 0; i++)
+        for (int i = 0; i < L_CMD_KEYS && k < 0; i++)
             if (key == names[i])
                 k = i;
         if (k < 0)
@@ -498,8 +496,6 @@ static void apply_commands(lua_State *L, l_sim *s, callbacks_part *p, int t, int
         have |= 1u << k;
         lua_pop(L, 1);
     }
-    if (own)
-        lua_pop(L, F16DI_LUA_CMD_KEYS);
     if (!have)
         return;
     f16d_controls c;
@@ -523,7 +519,7 @@ static void apply_commands(lua_State *L, l_sim *s, callbacks_part *p, int t, int
     f16di_lua_sim_touch(s); /* the view refreshes when it is next handed out */
 }
 
-void f16di_lua_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s, int keys_idx)
+void f16di_lua_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s)
 {
     callbacks_part *p = part_if_any(s);
     if (!p)
@@ -537,7 +533,7 @@ void f16di_lua_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s, int ke
     lua_call(L, 1, 1);
     int ty = lua_type(L, -1);
     if (ty == LUA_TTABLE && s->sim)
-        apply_commands(L, s, p, lua_gettop(L), keys_idx);
+        apply_commands(L, s, p, lua_gettop(L));
     else if (ty != LUA_TNIL && ty != LUA_TTABLE)
         f16di_lua_callback_error(L, p->on_step_ref,
                                  "on_step must return a table of commands or nil, got %s",

@@ -14,14 +14,8 @@ extern const luaL_Reg f16di_lua_callbacks_methods[];
 /* Nonzero when per-step Lua work is registered (triggers, on_step or
  * on_event). */
 int f16di_lua_callbacks_active(const l_sim *s);
-/* With an on_step: pushes the F16DI_LUA_CMD_KEYS interned command keys and
- * returns the index of the first (once per block of steps, so each step
- * reads the returned table with plain rawgets); else 0, nothing pushed. */
-#define F16DI_LUA_CMD_KEYS 6
-int f16di_lua_callbacks_push_keys(lua_State *L, const l_sim *s);
-/* Before a step: the triggers, then on_step (its commands applied).
- * keys_idx: f16di_lua_callbacks_push_keys' result, or 0. */
-void f16di_lua_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s, int keys_idx);
+/* Before a step: the triggers, then on_step (its commands applied). */
+void f16di_lua_callbacks_before_step(lua_State *L, int sim_idx, l_sim *s);
 /* After a step: on_event for the events it fired (the state view at the
  * step's end). */
 void f16di_lua_callbacks_after_step(lua_State *L, l_sim *s);

@@ -55,7 +55,7 @@ static int host_triggers(lua_State *L)
 {
     struct f16d_lua *e = (struct f16d_lua *)lua_touserdata(L, 1);
     lua_rawgeti(L, LUA_REGISTRYINDEX, e->host_ref);
-    f16di_lua_callbacks_before_step(L, lua_gettop(L), e->host, 0);
+    f16di_lua_callbacks_before_step(L, lua_gettop(L), e->host);
     return 0;
 }
 

@@ -54,6 +54,8 @@
 #define L_WRITER_MT "f16damage.writer"
 
 /* ----------------------------------------------------------- the engine context */
+#define L_CMD_KEYS 6 /* the on_step commands (l_callbacks.c) */
+
 typedef struct l_ctx {
     uint64_t seed;              /* the scenario seed (math.random's too) */
     double dt_override_s;       /* > 0: the dt of every sim made */
@@ -79,6 +81,9 @@ typedef struct l_ctx {
     void *charge_user;
     lua_State *cb_L;  /* the thread engine-side callbacks run on (L_CTX_CB_THREAD) */
     char *script_dir; /* the loaded scenario's folder (owned), or NULL */
+    /* the text of the on_step command keys, interned once per engine (kept
+     * alive by L_CTX_CMD_KEYS; Lua never moves a string), or NULLs */
+    const char *cmd_keys[L_CMD_KEYS];
 } l_ctx;
 
 /* The context's user values: the Lua-side state it keeps. */
@@ -88,7 +93,7 @@ enum {
     L_CTX_PACKAGE,     /* the real package table (the sandbox shows a proxy) */
     L_CTX_INPUT_ERROR, /* the message of the last bad-input-file error */
     L_CTX_SIMS,        /* weak: light(l_sim *) -> the sim's userdata */
-    L_CTX_CMD_KEYS,    /* the on_step command keys, interned */
+    L_CTX_CMD_KEYS,    /* the on_step command keys, interned (anchors cmd_keys) */
     L_CTX_CB_THREAD,   /* the thread engine-side callbacks run on (anchors cb_L) */
     L_CTX_READ_ROOTS,  /* array: the real paths (folders or files) a sandboxed script may read */
     L_CTX_BUILT,       /* this load's scenarios: table -> "src:line" where built, false once run */

@@ -74,16 +74,13 @@ int f16di_lua_advance(lua_State *L, int sim_idx, l_sim *s, uint64_t n_steps)
                 luaL_error(L, "interrupted at t = %f s", f16d_sim_time(s->sim));
         }
     } else {
-        int keys = f16di_lua_callbacks_push_keys(L, s);
         for (uint64_t i = 0; i < n_steps && !grounded; i++) {
-            f16di_lua_callbacks_before_step(L, sim_idx, s, keys);
+            f16di_lua_callbacks_before_step(L, sim_idx, s);
             f16di_lua_sim_raise_refused(L, s);
             grounded = step_engine(L, s, 1);
             f16di_lua_callbacks_after_step(L, s);
             f16di_lua_sim_raise_refused(L, s); /* one that on_event swallowed */
         }
-        if (keys)
-            lua_pop(L, F16DI_LUA_CMD_KEYS);
     }
     f16di_lua_sim_refresh(L, s); /* a view kept by the script reads the new state */
     return grounded;
