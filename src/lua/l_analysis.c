@@ -111,17 +111,12 @@ static int m_linearize(lua_State *L)
 const luaL_Reg f16di_lua_analysis_methods[] = {{"linearize", m_linearize}, {NULL, NULL}};
 
 /* ---------------------------------------------------------- f16damage.analyze{} */
+/* A number option (f16di_lua_opt_number's rules), finite: bad input otherwise. */
 static double opt_num(lua_State *L, int t, const char *k, double dflt)
 {
-    double v = dflt;
-    if (lua_getfield(L, t, k) != LUA_TNIL) {
-        if (!lua_isnumber(L, -1))
-            luaL_error(L, "analyze: option '%s': number expected, got %s", k, luaL_typename(L, -1));
-        v = lua_tonumber(L, -1);
-        if (!isfinite(v))
-            luaL_error(L, "analyze: option '%s': finite number expected", k);
-    }
-    lua_pop(L, 1);
+    double v = f16di_lua_opt_number(L, t, "analyze: option", k, dflt);
+    if (!isfinite(v))
+        f16di_lua_input_error(L, 1, "analyze: option '%s': finite number expected, got %f", k, v);
     return v;
 }
 
@@ -215,20 +210,10 @@ static int l_analyze(lua_State *L)
         "airspeed_max_mps", "airspeed_step_mps", "xcg",        "margin_pct",
         "resolution_mps",   "aircraft",          NULL};
     f16di_lua_check_keys(L, 1, "analyze", "option", keys);
-    static const char *const physics_names[] = {"seed", "consistent", NULL};
     f16d_sim_config cfg;
     f16d_sim_config_default(&cfg);
-    if (lua_getfield(L, 1, "physics") != LUA_TNIL) {
-        const char *p = lua_tostring(L, -1);
-        if (p && strcmp(p, "consistent") == 0)
-            cfg.physics = F16D_PHYSICS_CONSISTENT;
-        else if (!p || strcmp(p, "seed") != 0)
-            return luaL_error(L,
-                              "analyze: option 'physics': expected 'seed' or 'consistent', "
-                              "got %s%s%s",
-                              p ? "'" : "", p ? p : luaL_typename(L, -1), p ? "'" : "");
-    }
-    lua_pop(L, 1);
+    cfg.physics = (f16d_physics)f16di_lua_opt_enum(L, 1, "analyze: option", "physics",
+                                                   f16di_lua_physics_names, (int)cfg.physics);
     cfg.xcg = opt_num(L, 1, "xcg", cfg.xcg);
     f16d_analysis_request req;
     f16d_analysis_request_default(&req);
@@ -239,10 +224,11 @@ static int l_analyze(lua_State *L)
     req.usage_margin_pct = opt_num(L, 1, "margin_pct", req.usage_margin_pct);
     req.resolution_mps = opt_num(L, 1, "resolution_mps", req.resolution_mps);
     if ((req.airspeed_min_mps == 0.0) != (req.airspeed_max_mps == 0.0))
-        return luaL_error(L, "analyze: give both airspeed_min_mps and airspeed_max_mps, or "
-                             "neither (the model's range)");
+        return f16di_lua_input_error(L, 1,
+                                     "analyze: give both airspeed_min_mps and airspeed_max_mps, "
+                                     "or neither (the model's range)");
     if (lua_getfield(L, 1, "damage") == LUA_TNIL)
-        return luaL_error(L, "analyze: option 'damage' is required");
+        return f16di_lua_input_error(L, 1, "analyze: option 'damage' is required");
     lua_pop(L, 1);
 
     guard *g = push_guard(L);
@@ -273,7 +259,7 @@ static int l_analyze(lua_State *L)
         lua_setfield(L, -2, "damage");
     else
         lua_pop(L, 1);
-    lua_pushstring(L, physics_names[cfg.physics]);
+    lua_pushstring(L, f16di_lua_physics_names[cfg.physics]);
     lua_setfield(L, -2, "physics");
     lua_pushnumber(L, cfg.xcg);
     lua_setfield(L, -2, "xcg");

@@ -480,6 +480,45 @@ void f16di_lua_check_keys_at(lua_State *L, int t, const char *what, const char *
     }
 }
 
+/* ---------------------------------------------------------- option values */
+const char *const f16di_lua_physics_names[] = {"seed", "consistent", NULL};
+
+int f16di_lua_opt_enum(lua_State *L, int t, const char *what, const char *k,
+                       const char *const *names, int dflt)
+{
+    int v = dflt;
+    if (lua_getfield(L, t, k) != LUA_TNIL) {
+        const char *s = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+        size_t n = 0;
+        v = -1;
+        for (; names[n]; n++)
+            if (s && strcmp(s, names[n]) == 0)
+                v = (int)n;
+        if (v < 0) {
+            const char *got = s ? s : luaL_typename(L, -1);
+            const char *hint = f16di_lua_push_hint(L, "accepted", s, names, n);
+            f16di_lua_input_error(L, 1, "%s '%s': unknown value '%s' %s", what, k, got, hint);
+        }
+    }
+    lua_pop(L, 1);
+    return v;
+}
+
+double f16di_lua_opt_number(lua_State *L, int t, const char *what, const char *k, double dflt)
+{
+    double v = dflt;
+    if (lua_getfield(L, t, k) != LUA_TNIL) {
+        if (lua_type(L, -1) != LUA_TNUMBER) /* "30" is not a number of seconds */
+            f16di_lua_input_error(L, 1, "%s '%s': number expected, got %s%s%s%s", what, k,
+                                  luaL_typename(L, -1), lua_isstring(L, -1) ? " '" : "",
+                                  lua_isstring(L, -1) ? lua_tostring(L, -1) : "",
+                                  lua_isstring(L, -1) ? "'" : "");
+        v = lua_tonumber(L, -1);
+    }
+    lua_pop(L, 1);
+    return v;
+}
+
 static int has_dotdot(const char *p)
 {
     for (const char *s = p; *s;) {

@@ -249,6 +249,17 @@ void f16di_lua_check_keys(lua_State *L, int t, const char *what, const char *nou
  * function, as luaL_error does). */
 void f16di_lua_check_keys_at(lua_State *L, int t, const char *what, const char *noun,
                              const char *const *allowed, int level);
+/* Option values (a misspelt or mistyped value is a bad input, exit 2, like
+ * a misspelt key; the position is the caller's). The index in the
+ * NULL-terminated names of the string field k of the table at t, or dflt
+ * when absent; raises "<what> 'k': unknown value 'v' (accepted: ...)". */
+int f16di_lua_opt_enum(lua_State *L, int t, const char *what, const char *k,
+                       const char *const *names, int dflt);
+/* The number field k of the table at t (a string is refused, even "30"), or
+ * dflt when absent; raises "<what> 'k': number expected, got ...". */
+double f16di_lua_opt_number(lua_State *L, int t, const char *what, const char *k, double dflt);
+/* The physics option's names, in f16d_physics's order. */
+extern const char *const f16di_lua_physics_names[];
 /* The string at idx as a file name; raises when it holds a NUL byte (C
  * would silently cut the name there). */
 const char *f16di_lua_check_path(lua_State *L, int idx, const char *what);

@@ -60,46 +60,18 @@ static void keep_initial_condition(lua_State *L, l_sim *s, const f16d_state *st,
 }
 
 /* ---------------------------------------------------------- option parsing */
-/* A misspelt or mistyped value of an option table is a bad input (exit 2),
- * like a misspelt key. */
 static int opt_enum(lua_State *L, int t, const char *k, const char *const *names, int dflt)
 {
-    int v = dflt;
-    if (lua_getfield(L, t, k) != LUA_TNIL) {
-        const char *s = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
-        size_t n = 0;
-        v = -1;
-        for (; names[n]; n++)
-            if (s && strcmp(s, names[n]) == 0)
-                v = (int)n;
-        if (v < 0) {
-            const char *got = s ? s : luaL_typename(L, -1);
-            const char *hint = f16di_lua_push_hint(L, "accepted", s, names, n);
-            f16di_lua_input_error(L, 1, "sim option '%s': unknown value '%s' %s", k, got, hint);
-        }
-    }
-    lua_pop(L, 1);
-    return v;
+    return f16di_lua_opt_enum(L, t, "sim option", k, names, dflt);
 }
 
 static double opt_number(lua_State *L, int t, const char *k, double dflt)
 {
-    double v = dflt;
-    if (lua_getfield(L, t, k) != LUA_TNIL) {
-        if (lua_type(L, -1) != LUA_TNUMBER) /* "30" is not a number of seconds */
-            f16di_lua_input_error(L, 1, "option '%s': number expected, got %s%s%s%s", k,
-                                  luaL_typename(L, -1), lua_isstring(L, -1) ? " '" : "",
-                                  lua_isstring(L, -1) ? lua_tostring(L, -1) : "",
-                                  lua_isstring(L, -1) ? "'" : "");
-        v = lua_tonumber(L, -1);
-    }
-    lua_pop(L, 1);
-    return v;
+    return f16di_lua_opt_number(L, t, "option", k, dflt);
 }
 
 static const char *const integrators[] = {"rk4", "euler", NULL};
 static const char *const layouts[] = {"split_stab", "legacy", NULL};
-static const char *const physics_names[] = {"seed", "consistent", NULL};
 static const char *const refgeoms[] = {"effective", "base", NULL};
 static const char *const grounds[] = {"stop", "continue", NULL}; /* f16d_ground_policy's order */
 
@@ -313,7 +285,8 @@ int f16di_lua_sim_constructor(lua_State *L)
         (f16d_integrator)opt_enum(L, 1, "integrator", integrators, (int)cfg.integrator);
     cfg.controls_layout =
         (f16d_controls_layout)opt_enum(L, 1, "controls", layouts, (int)cfg.controls_layout);
-    cfg.physics = (f16d_physics)opt_enum(L, 1, "physics", physics_names, (int)cfg.physics);
+    cfg.physics =
+        (f16d_physics)opt_enum(L, 1, "physics", f16di_lua_physics_names, (int)cfg.physics);
     if (ctx->physics_override >= 0) /* run --physics */
         cfg.physics = (f16d_physics)ctx->physics_override;
     cfg.reference_geometry = (f16d_reference_geometry)opt_enum(L, 1, "reference_geometry", refgeoms,
@@ -667,7 +640,7 @@ static int m_config(lua_State *L)
     lua_setfield(L, -2, "integrator");
     lua_pushstring(L, layouts[c.controls_layout & 1]);
     lua_setfield(L, -2, "controls");
-    lua_pushstring(L, physics_names[c.physics & 1]);
+    lua_pushstring(L, f16di_lua_physics_names[c.physics & 1]);
     lua_setfield(L, -2, "physics");
     lua_pushstring(L, refgeoms[c.reference_geometry & 1]);
     lua_setfield(L, -2, "reference_geometry");

@@ -177,4 +177,20 @@ expect_rc 2 "$F16DAMAGE" analyze --damage WING_STRIKE_LEFT_TIP --altitude-m 3000
 has "$WORK/err" "30000"
 expect_rc 2 "$F16DAMAGE" analyze --damage WING_STRIKE_LEFT_TIP --margin-pct 0
 has "$WORK/err" "--margin-pct 0"
+# --- f16damage.analyze{} from a scenario: a misspelt or mistyped option
+# value is bad input (exit 2) under the same rules as f16damage.sim{}: the
+# message names the key, the value and the valid names (the physics
+# option's two, docs/physics.md); a string is no number, even "0.3".
+printf 'local f16 = require "f16damage"\nf16.analyze { damage = "WING_STRIKE_LEFT_TIP", physics = "bogus" }\n' > "$WORK/an_physics.lua"
+expect_rc 2 "$F16DAMAGE" run "$WORK/an_physics.lua" --out "$WORK/an_o"
+has "$WORK/err" "an_physics.lua:2:"
+has "$WORK/err" "option 'physics': unknown value 'bogus'"
+has "$WORK/err" "seed, consistent"
+printf 'local f16 = require "f16damage"\nf16.analyze { damage = "WING_STRIKE_LEFT_TIP", xcg = "0.3" }\n' > "$WORK/an_xcg.lua"
+expect_rc 2 "$F16DAMAGE" run "$WORK/an_xcg.lua" --out "$WORK/an_o"
+has "$WORK/err" "an_xcg.lua:2:"
+has "$WORK/err" "option 'xcg': number expected, got string '0.3'"
+printf 'local f16 = require "f16damage"\nf16.analyze { damage = "WING_STRIKE_LEFT_TIP", xcg = 1/0 }\n' > "$WORK/an_inf.lua"
+expect_rc 2 "$F16DAMAGE" run "$WORK/an_inf.lua" --out "$WORK/an_o"
+has "$WORK/err" "option 'xcg': finite number expected"
 finish
