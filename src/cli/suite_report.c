@@ -11,6 +11,7 @@
 
 #include "cli/cli.h"
 #include "io/atomic_file.h"
+#include "io/json_io.h"
 
 const char *suite_status_name(case_status s)
 {
@@ -105,24 +106,12 @@ char *suite_clean_text(const char *s)
     char *out = malloc(n + 1);
     if (!out)
         return NULL;
-    size_t o = 0;
-    const unsigned char *p = (const unsigned char *)s;
-    for (size_t i = 0; i < n;) {
-        unsigned char c = p[i];
-        size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
-        int ok = len > 0 && i + len <= n;
-        for (size_t k = 1; ok && k < len; k++)
-            ok = (p[i + k] & 0xC0) == 0x80;
-        if (!ok) {
-            out[o++] = '?';
-            i++;
-            continue;
-        }
-        memcpy(out + o, p + i, len);
-        o += len;
-        i += len;
-    }
-    out[o] = '\0';
+    memcpy(out, s, n + 1);
+    /* the library's UTF-8 rule (overlong forms and surrogates are invalid
+     * too, as for every strict reader of the reports) */
+    for (size_t i = f16di_json_first_invalid_byte(out, n); i < n;
+         i += 1 + f16di_json_first_invalid_byte(out + i + 1, n - i - 1))
+        out[i] = '?';
     return out;
 }
 

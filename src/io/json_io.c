@@ -106,9 +106,7 @@ static void offset_position(const char *text, size_t off, unsigned *line, unsign
     *col = c;
 }
 
-/* Offset of the first NUL byte or invalid UTF-8 sequence (overlong forms,
- * surrogates and code points beyond U+10FFFF included), or len. */
-static size_t first_invalid_byte(const char *text, size_t len)
+size_t f16di_json_first_invalid_byte(const char *text, size_t len)
 {
     const unsigned char *t = (const unsigned char *)text;
     size_t i = 0;
@@ -141,6 +139,63 @@ static size_t first_invalid_byte(const char *text, size_t len)
         i += n + 1;
     }
     return len;
+}
+
+char *f16di_json_clean_utf8(const char *text, size_t len, size_t *out_len)
+{
+    size_t bad = f16di_json_first_invalid_byte(text, len), n_bad = 0;
+    for (size_t i = bad; i < len;
+         i = i + 1 + f16di_json_first_invalid_byte(text + i + 1, len - i - 1))
+        n_bad++;
+    const size_t rep = sizeof F16DI_UTF8_REPLACEMENT - 1;
+    char *out = (char *)cJSON_malloc(len + n_bad * (rep - 1) + 1);
+    if (!out)
+        return NULL;
+    size_t o = 0, from = 0;
+    for (size_t i = bad; i < len;
+         i = i + 1 + f16di_json_first_invalid_byte(text + i + 1, len - i - 1)) {
+        memcpy(out + o, text + from, i - from); /* the valid text before the bad byte */
+        o += i - from;
+        memcpy(out + o, F16DI_UTF8_REPLACEMENT, rep);
+        o += rep;
+        from = i + 1;
+    }
+    memcpy(out + o, text + from, len - from);
+    o += len - from;
+    out[o] = '\0';
+    if (out_len)
+        *out_len = o;
+    return out;
+}
+
+/* Replaces *s (cJSON-allocated) by its cleaned copy when it is not valid. */
+static f16d_status clean_field(char **s)
+{
+    size_t n = *s ? strlen(*s) : 0;
+    if (!*s || f16di_json_first_invalid_byte(*s, n) == n)
+        return F16D_OK;
+    char *c = f16di_json_clean_utf8(*s, n, NULL);
+    if (!c)
+        return F16D_E_NOMEM;
+    cJSON_free(*s);
+    *s = c;
+    return F16D_OK;
+}
+
+f16d_status f16di_json_clean_strings(cJSON *node)
+{
+    for (; node; node = node->next) {
+        f16d_status st = F16D_OK;
+        if (!(node->type & cJSON_StringIsConst))
+            st = clean_field(&node->string);
+        if (st == F16D_OK && cJSON_IsString(node))
+            st = clean_field(&node->valuestring);
+        if (st == F16D_OK && node->child)
+            st = f16di_json_clean_strings(node->child);
+        if (st != F16D_OK)
+            return st;
+    }
+    return F16D_OK;
 }
 
 /* The first byte after blanks opens an object or an array (or there is
@@ -256,7 +311,7 @@ f16d_status f16di_json_parse(const char *text, size_t len, const char *source, c
         return F16D_E_PARSE;
     }
     size_t bad_at;
-    if ((bad_at = first_invalid_byte(text, len)) < len) {
+    if ((bad_at = f16di_json_first_invalid_byte(text, len)) < len) {
         unsigned line, col;
         offset_position(text, bad_at, &line, &col);
         if (text[bad_at] == '\0')

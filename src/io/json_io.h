@@ -67,6 +67,22 @@ int f16di_json_position(const char *text, size_t len, const cJSON *root, const c
 void f16di_json_locate_message(char *msg, size_t cap, const char *source, const char *text,
                                size_t len, const cJSON *root, const cJSON *node);
 
+/* Offset of the first NUL byte or invalid UTF-8 sequence in text (overlong
+ * forms, surrogates and code points beyond U+10FFFF included), or len. */
+size_t f16di_json_first_invalid_byte(const char *text, size_t len);
+/* U+FFFD, the replacement character, in UTF-8. */
+#define F16DI_UTF8_REPLACEMENT "\xEF\xBF\xBD"
+/* A copy of text (cJSON_malloc'd, NUL-terminated; its length in *out_len
+ * when not NULL) with each byte that starts no valid UTF-8 sequence, NUL
+ * included, replaced by U+FFFD: text any JSON reader accepts. NULL when
+ * out of memory. */
+char *f16di_json_clean_utf8(const char *text, size_t len, size_t *out_len);
+/* Cleans (f16di_json_clean_utf8) every string value and member name of
+ * node, its siblings after it and their children in place: cJSON prints
+ * string bytes as they are, so a tree holding invalid UTF-8 would print as
+ * text a JSON reader refuses. F16D_E_NOMEM when a copy fails. */
+f16d_status f16di_json_clean_strings(cJSON *node);
+
 /* A short description of a JSON value's type for messages ("string"...). */
 const char *f16di_json_type_name(const cJSON *item);
 

@@ -26,6 +26,8 @@
  * embedded.h (module.c: the Lua sources compiled into the library),
  * analysis/analysis_json.h (l_analysis.c: the JSON trees the linearize and
  * analyze commands print, which the Lua results are made from),
+ * io/json_io.h (l_run.c: the library's UTF-8 check, so on_finish's
+ * strings reach the summary as valid JSON text),
  * io/file_check.h (l_sandbox.c: the library's one regular-file reader, so
  * scenario and module files are read like every other input), the same
  * io/file_check.h (module.c: a misspelt scenario field's line is found by

@@ -23,6 +23,8 @@
 #include "l_event.h"
 #include "l_props.h"
 
+#include "io/json_io.h"
+
 #define BLOCK_STEPS 4096u /* C steps between interrupt checks when no Lua runs */
 
 /* ---------------------------------------------------------- step loop */
@@ -248,12 +250,23 @@ static void jadds(jout *o, const char *s)
     jadd(o, s, strlen(s));
 }
 
+/* A Lua string as a JSON string: a byte that starts no valid UTF-8
+ * sequence, or a NUL (which the summary's C strings cannot hold), is
+ * written as U+FFFD; other control characters are escaped. */
 static void json_string(jout *o, const char *s, size_t n)
 {
     size_t run = 0; /* characters since the last escape, added in one piece */
+    size_t bad = f16di_json_first_invalid_byte(s, n);
     jadds(o, "\"");
     for (size_t i = 0; i < n; i++) {
         unsigned char c = (unsigned char)s[i];
+        if (i == bad) {
+            jadd(o, s + i - run, run);
+            jadds(o, F16DI_UTF8_REPLACEMENT);
+            run = 0;
+            bad = i + 1 + f16di_json_first_invalid_byte(s + i + 1, n - i - 1);
+            continue;
+        }
         if (c != '"' && c != '\\' && c >= 0x20) {
             run++;
             continue;

@@ -17,6 +17,7 @@
 
 #include "io/atomic_file.h"
 #include "io/file_check.h"
+#include "io/json_io.h"
 #include "record/recorder_internal.h"
 #include "sim/sim_internal.h"
 
@@ -361,10 +362,21 @@ f16d_status f16d_recorder_summary_add(f16d_recorder *rec, const char *key, const
     cJSON *v = cJSON_ParseWithOpts(json, &end, 1);
     if (!v)
         return fail(rec, F16D_E_PARSE, "recorder: summary member '%s': not one JSON value", key);
-    if (cJSON_GetObjectItemCaseSensitive(rec->summary, key))
-        cJSON_ReplaceItemInObjectCaseSensitive(rec->summary, key, v);
+    /* cJSON takes string bytes as they come and prints them so: a name
+     * that is not UTF-8 (a scenario's, an expectation's message) is
+     * cleaned here, so the summary file stays JSON that readers accept */
+    size_t key_len = strlen(key);
+    char *clean_key = f16di_json_clean_utf8(key, key_len, NULL);
+    if (!clean_key || f16di_json_clean_strings(v) != F16D_OK) {
+        cJSON_free(clean_key);
+        cJSON_Delete(v);
+        return fail(rec, F16D_E_NOMEM, "recorder: out of memory");
+    }
+    if (cJSON_GetObjectItemCaseSensitive(rec->summary, clean_key))
+        cJSON_ReplaceItemInObjectCaseSensitive(rec->summary, clean_key, v);
     else
-        cJSON_AddItemToObject(rec->summary, key, v);
+        cJSON_AddItemToObject(rec->summary, clean_key, v);
+    cJSON_free(clean_key);
     return F16D_OK;
 }
 

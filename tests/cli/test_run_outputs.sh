@@ -179,4 +179,31 @@ PY
 expect_rc 0 "$F16DAMAGE" run "$D/dive_expected.lua" --out "$WORK/o10"
 has "$WORK/o10/dive_expected.svg" '<line class="ground"' "the ground impact's line"
 has "$WORK/o10/dive_expected.svg" 'ground impact, vertical speed' "the ground impact's label"
+# ------------------------------------------- names that are not UTF-8 text
+# A scenario or expectation name holding the byte 0xff (never valid UTF-8,
+# RFC 3629) or a NUL: the run succeeds and its JSON is still valid UTF-8
+# JSON that Debian's python3 reads, each such byte written as U+FFFD.
+cat > "$D/bytes.lua" <<'LUA'
+local f16 = require "f16damage"
+local X = f16.expect
+return f16.scenario {
+  name = "odd\255name\0end", until_s = 0.1,
+  setup = function()
+    local sim = f16.sim {}
+    sim:trim { altitude_m = 3000, airspeed_mps = 150 }
+    return sim
+  end,
+  expect = { X.final("fast\255\0", { "velocities/vt-mps", ">", 100 }) },
+}
+LUA
+expect_rc 0 "$F16DAMAGE" run "$D/bytes.lua" --out "$WORK/o11"
+"$PY" - "$WORK/o11/bytes.json" <<'PY' || fail "the run JSON of a name that is not UTF-8"
+import json, sys
+raw = open(sys.argv[1], "rb").read()
+raw.decode("utf-8")  # strict: raises on an invalid byte
+r = json.load(open(sys.argv[1], encoding="utf-8"))
+assert r["scenario"] == "odd\ufffdname\ufffdend", r["scenario"]
+(e,) = r["expectations"]
+assert e["name"] == "fast\ufffd\ufffd" and e["passed"] is True, e
+PY
 finish

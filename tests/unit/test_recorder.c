@@ -334,11 +334,24 @@ static void ground_should_end_a_run_complete(void **state)
     assert_int_equal(f16d_recorder_summary_add(rec, "scenario", "{\"a\": [1, 2]"), F16D_E_PARSE);
     assert_int_equal(f16d_recorder_summary_add(rec, "scenario", "\"dive\""), F16D_OK);
     assert_int_equal(f16d_recorder_summary_add(rec, "stop", "\"replaced\""), F16D_OK);
+    /* bytes that are not UTF-8 (RFC 3629: 0xff never occurs, C0 AF is an
+     * overlong '/', ED A0 80 the surrogate U+D800) in the member's name, a
+     * nested name and a value: each such byte becomes U+FFFD (EF BF BD) */
+    assert_int_equal(
+        f16d_recorder_summary_add(rec, "n\xff", "{\"k\xc0\xaf\": [\"a\xed\xa0\x80z\"]}"), F16D_OK);
     assert_int_equal(f16d_recorder_commit(rec), F16D_OK);
     js = slurp("added.json");
     o = cJSON_Parse(js);
     assert_string_equal(cJSON_GetObjectItem(o, "scenario")->valuestring, "dive");
     assert_string_equal(cJSON_GetObjectItem(o, "stop")->valuestring, "replaced");
+#define FFFD "\xef\xbf\xbd"
+    const cJSON *odd = cJSON_GetObjectItem(o, "n" FFFD);
+    assert_non_null(odd);
+    const cJSON *arr = cJSON_GetObjectItem(odd, "k" FFFD FFFD);
+    assert_non_null(arr);
+    assert_string_equal(cJSON_GetArrayItem(arr, 0)->valuestring, "a" FFFD FFFD FFFD "z");
+#undef FFFD
+    assert_null(strchr(js, '\xff'));
     cJSON_Delete(o);
     free(js);
     f16d_recorder_free(rec);
